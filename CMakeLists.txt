@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.22)
+project(flotilla VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(FLOTILLA_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FLOTILLA_WERROR "Treat warnings as errors" OFF)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(SUNDIALS 6.4 REQUIRED CONFIG)
+
+add_library(flotilla_warnings INTERFACE)
+target_compile_options(flotilla_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(FLOTILLA_WERROR)
+  target_compile_options(flotilla_warnings INTERFACE -Werror)
+endif()
+
+# The engine.
+file(GLOB FLOTILLA_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/*.cpp)
+add_library(flotilla_framework STATIC ${FLOTILLA_FRAMEWORK_SOURCES})
+target_include_directories(flotilla_framework PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(flotilla_framework
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+         SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
+         SUNDIALS::sunlinsoldense_shared SUNDIALS::sunlinsolspgmr_shared
+         SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
+  PRIVATE flotilla_warnings)
+
+# Physical models, independent of the engine.
+file(GLOB FLOTILLA_MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
+if(FLOTILLA_MODEL_SOURCES)
+  add_library(flotilla_models STATIC ${FLOTILLA_MODEL_SOURCES})
+  target_include_directories(flotilla_models PUBLIC ${PROJECT_SOURCE_DIR})
+  target_link_libraries(flotilla_models PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                        PRIVATE flotilla_warnings)
+endif()
+
+# The block library: an object library, so that every block's static registration is linked.
+file(GLOB_RECURSE FLOTILLA_BLOCK_SOURCES CONFIGURE_DEPENDS blocks/*.cpp)
+add_library(flotilla_blocks OBJECT ${FLOTILLA_BLOCK_SOURCES})
+target_link_libraries(flotilla_blocks PUBLIC flotilla_framework PRIVATE flotilla_warnings)
+if(TARGET flotilla_models)
+  target_link_libraries(flotilla_blocks PUBLIC flotilla_models)
+endif()
+
+# The command line.
+file(GLOB FLOTILLA_APP_SOURCES CONFIGURE_DEPENDS apps/flotilla/*.cpp)
+add_executable(flotilla ${FLOTILLA_APP_SOURCES})
+target_link_libraries(flotilla PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
+                      flotilla_warnings)
+
+if(FLOTILLA_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,46 @@
+#include "framework/block.hpp"
+
+#include "framework/error.hpp"
+
+namespace flotilla {
+
+int Block::input_index(const std::string& name) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    if (inputs_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Block::output_index(const std::string& name) const {
+  for (std::size_t i = 0; i < outputs_.size(); ++i)
+    if (outputs_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void Block::initial_conditions(const Context&, VectorMap x0, VectorMap xd0) const {
+  x0.setZero();
+  xd0.setZero();
+}
+
+int Block::declare_input(std::string name, int width) {
+  if (width < 1) throw DiagramError("input port '" + name + "' must have width >= 1");
+  inputs_.push_back({std::move(name), width});
+  return static_cast<int>(inputs_.size()) - 1;
+}
+
+int Block::declare_output(std::string name, int width, bool direct_feedthrough) {
+  if (width < 1) throw DiagramError("output port '" + name + "' must have width >= 1");
+  outputs_.push_back({std::move(name), width, direct_feedthrough});
+  return static_cast<int>(outputs_.size()) - 1;
+}
+
+void Block::declare_discrete_state(int size, SampleTime sample_time) {
+  if (!(sample_time.period > 0.0))
+    throw DiagramError("sample period must be positive, got " + std::to_string(sample_time.period));
+  if (!(sample_time.offset >= 0.0) || !(sample_time.offset < sample_time.period))
+    throw DiagramError("sample offset must be in [0, period), got " +
+                       std::to_string(sample_time.offset));
+  discrete_states_ = size;
+  sample_time_ = sample_time;
+}
+
+}  // namespace flotilla

@@ -1,0 +1,80 @@
+#pragma once
+// A leaf block: const structure (ports, state sizes, sample time, feedthrough)
+// declared in its constructor, and the computations on values it is handed in a
+// Context it does not own (Drake's separation of structure from values).
+//
+// A block computes:
+//   outputs(ctx)               y = g(t, x, xd, u)         every output of the block
+//   derivatives(ctx, xdot)     xdot = f(t, x, xd, u)      blocks with continuous state
+//   update(ctx, xd_next)       xd+ = h(t, x, xd, u)       discrete blocks, at their sample hits
+//   initial_conditions(ctx, x0, xd0)                      once, before the first step
+//
+// Outputs of a discrete block (one with a sample time) are computed only at its
+// sample hits and held in between, as in Simulink; an output declared without
+// direct feedthrough must not read the inputs in outputs().
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/context.hpp"
+#include "framework/sample_time.hpp"
+
+namespace flotilla {
+
+struct InputPort {
+  std::string name;
+  int width = 1;
+};
+
+struct OutputPort {
+  std::string name;
+  int width = 1;
+  // True when this output reads the block's inputs in outputs() at the same instant.
+  bool direct_feedthrough = true;
+};
+
+class Block {
+ public:
+  virtual ~Block() = default;
+  Block(const Block&) = delete;
+  Block& operator=(const Block&) = delete;
+
+  const std::vector<InputPort>& input_ports() const { return inputs_; }
+  const std::vector<OutputPort>& output_ports() const { return outputs_; }
+  int continuous_state_size() const { return continuous_states_; }
+  int discrete_state_size() const { return discrete_states_; }
+  const std::optional<SampleTime>& sample_time() const { return sample_time_; }
+  bool is_discrete() const { return sample_time_.has_value(); }
+  // True when initial_conditions() reads the inputs (e.g. a filter that starts at its input).
+  bool initial_state_from_inputs() const { return initial_state_from_inputs_; }
+
+  // Index of a port by name, or -1.
+  int input_index(const std::string& name) const;
+  int output_index(const std::string& name) const;
+
+  virtual void outputs(const Context& ctx) const = 0;
+  virtual void derivatives(const Context& /*ctx*/, VectorMap /*xdot*/) const {}
+  virtual void update(const Context& /*ctx*/, VectorMap /*xd_next*/) const {}
+  // Default: all states start at zero. Inputs are valid here only for blocks that
+  // declared initial_state_from_inputs(); the simulator orders its initialisation
+  // pass so that they are.
+  virtual void initial_conditions(const Context& ctx, VectorMap x0, VectorMap xd0) const;
+
+ protected:
+  Block() = default;
+  int declare_input(std::string name, int width);
+  int declare_output(std::string name, int width, bool direct_feedthrough);
+  void declare_continuous_state(int size) { continuous_states_ = size; }
+  void declare_discrete_state(int size, SampleTime sample_time);
+  void declare_initial_state_from_inputs() { initial_state_from_inputs_ = true; }
+
+ private:
+  std::vector<InputPort> inputs_;
+  std::vector<OutputPort> outputs_;
+  int continuous_states_ = 0;
+  int discrete_states_ = 0;
+  std::optional<SampleTime> sample_time_;
+  bool initial_state_from_inputs_ = false;
+};
+
+}  // namespace flotilla

@@ -1,0 +1,68 @@
+#include "framework/testing/block_harness.hpp"
+
+#include <stdexcept>
+
+namespace flotilla::testing {
+
+BlockHarness::BlockHarness(const Block& block)
+    : block_(block),
+      x_(static_cast<std::size_t>(block.continuous_state_size()), 0.0),
+      xd_(static_cast<std::size_t>(block.discrete_state_size()), 0.0) {
+  for (const auto& p : block.input_ports()) input_values_.emplace_back(p.width, 0.0);
+  for (const auto& p : block.output_ports()) output_values_.emplace_back(p.width, 0.0);
+  for (auto& v : input_values_) inputs_.push_back({v.data(), static_cast<int>(v.size())});
+  for (auto& v : output_values_) outputs_.push_back({v.data(), static_cast<int>(v.size())});
+  shared_.continuous_state = x_.data();
+  shared_.discrete_state = xd_.data();
+  context_ = Context(&shared_, inputs_, outputs_, 0, block.continuous_state_size(), 0,
+                     block.discrete_state_size());
+}
+
+void BlockHarness::set_input(int i, const Eigen::VectorXd& value) {
+  auto& slot = input_values_.at(static_cast<std::size_t>(i));
+  if (static_cast<std::size_t>(value.size()) != slot.size())
+    throw std::invalid_argument("BlockHarness::set_input: width mismatch on input " +
+                                std::to_string(i));
+  for (std::size_t k = 0; k < slot.size(); ++k) slot[k] = value[static_cast<Eigen::Index>(k)];
+}
+
+void BlockHarness::set_state(const Eigen::VectorXd& x) {
+  if (static_cast<std::size_t>(x.size()) != x_.size())
+    throw std::invalid_argument("BlockHarness::set_state: size mismatch");
+  for (std::size_t k = 0; k < x_.size(); ++k) x_[k] = x[static_cast<Eigen::Index>(k)];
+}
+
+void BlockHarness::set_discrete_state(const Eigen::VectorXd& xd) {
+  if (static_cast<std::size_t>(xd.size()) != xd_.size())
+    throw std::invalid_argument("BlockHarness::set_discrete_state: size mismatch");
+  for (std::size_t k = 0; k < xd_.size(); ++k) xd_[k] = xd[static_cast<Eigen::Index>(k)];
+}
+
+Eigen::VectorXd BlockHarness::output(int i) {
+  block_.outputs(context_);
+  return context_.output(i);
+}
+
+Eigen::VectorXd BlockHarness::derivatives() {
+  block_.outputs(context_);
+  Eigen::VectorXd xdot = Eigen::VectorXd::Zero(block_.continuous_state_size());
+  block_.derivatives(context_, VectorMap(xdot.data(), xdot.size()));
+  return xdot;
+}
+
+Eigen::VectorXd BlockHarness::update() {
+  block_.outputs(context_);
+  Eigen::VectorXd next = Eigen::VectorXd::Map(xd_.data(), static_cast<Eigen::Index>(xd_.size()));
+  block_.update(context_, VectorMap(next.data(), next.size()));
+  return next;
+}
+
+std::pair<Eigen::VectorXd, Eigen::VectorXd> BlockHarness::initial_conditions() {
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(block_.continuous_state_size());
+  Eigen::VectorXd xd0 = Eigen::VectorXd::Zero(block_.discrete_state_size());
+  block_.initial_conditions(context_, VectorMap(x0.data(), x0.size()),
+                            VectorMap(xd0.data(), xd0.size()));
+  return {x0, xd0};
+}
+
+}  // namespace flotilla::testing
