@@ -121,4 +121,21 @@ Eigen::MatrixXd Params::matrix(const std::string& key, int rows, int cols) const
   return m;
 }
 
+SampleTime Params::sample_time(const std::string& key) const {
+  const Json& v = require(key, "a period or [period, offset]");
+  SampleTime st;
+  if (v.is_number()) {
+    st.period = number_at(v, key, "a period");
+  } else if (v.is_array() && v.size() == 2) {
+    st.period = number_at(v[0], key + "/0", "a period");
+    st.offset = number_at(v[1], key + "/1", "an offset");
+  } else {
+    throw error(key, "expected a period or [period, offset], got " + v.dump());
+  }
+  if (!(st.period > 0.0)) throw error(key, "the sample period must be positive, got " + v.dump());
+  if (st.offset < 0.0 || st.offset >= st.period)
+    throw error(key, "the sample offset must satisfy 0 <= offset < period, got " + v.dump());
+  return st;
+}
+
 }  // namespace flotilla

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "framework/error.hpp"
+#include "framework/sample_time.hpp"
 
 namespace flotilla {
 
@@ -39,6 +40,10 @@ class Params {
   // A matrix: an array of rows, each an array of numbers of one length.
   Eigen::MatrixXd matrix(const std::string& key) const;
   Eigen::MatrixXd matrix(const std::string& key, int rows, int cols) const;
+
+  // A sample time: a number (the period, offset 0) or [period, offset], with
+  // period > 0 and 0 <= offset < period.
+  SampleTime sample_time(const std::string& key) const;
 
   const Json& raw(const std::string& key) const;
   const Json& values() const { return values_; }
