@@ -19,6 +19,11 @@ find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 
 add_library(flotilla_warnings INTERFACE)
 target_compile_options(flotilla_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# GCC 12 reports false -Wrestrict positives inside libstdc++'s string concatenation at -O2
+# (GCC bug 105329); the warning says nothing about our code there.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(flotilla_warnings INTERFACE -Wno-restrict)
+endif()
 if(FLOTILLA_WERROR)
   target_compile_options(flotilla_warnings INTERFACE -Werror)
 endif()

@@ -28,9 +28,30 @@ int Block::declare_input(std::string name, int width) {
 }
 
 int Block::declare_output(std::string name, int width, bool direct_feedthrough) {
+  std::vector<int> all;
+  if (direct_feedthrough)
+    for (std::size_t i = 0; i < inputs_.size(); ++i) all.push_back(static_cast<int>(i));
+  return declare_output(std::move(name), width, std::move(all));
+}
+
+int Block::declare_output(std::string name, int width, std::vector<int> feedthrough_inputs) {
   if (width < 1) throw DiagramError("output port '" + name + "' must have width >= 1");
-  outputs_.push_back({std::move(name), width, direct_feedthrough});
+  for (int i : feedthrough_inputs)
+    if (i < 0 || i >= static_cast<int>(inputs_.size()))
+      throw std::logic_error("output '" + name + "' depends on undeclared input " +
+                             std::to_string(i) + " (declare inputs before outputs)");
+  outputs_.push_back({std::move(name), width, std::move(feedthrough_inputs)});
   return static_cast<int>(outputs_.size()) - 1;
+}
+
+void Block::outputs(const Context& ctx) const {
+  if (!outputs_per_port_)
+    throw std::logic_error("a block must override outputs() or declare its outputs per port");
+  for (int p = 0; p < static_cast<int>(outputs_.size()); ++p) output(ctx, p);
+}
+
+void Block::output(const Context&, int) const {
+  throw std::logic_error("a block that declares outputs per port must override output()");
 }
 
 void Block::declare_discrete_state(int size, SampleTime sample_time) {

@@ -12,6 +12,12 @@
 // Outputs of a discrete block (one with a sample time) are computed only at its
 // sample hits and held in between, as in Simulink; an output declared without
 // direct feedthrough must not read the inputs in outputs().
+//
+// Most blocks compute all their outputs together in outputs(). A block whose
+// outputs differ in feedthrough (a plant that outputs its state and also a signal
+// computed from its inputs) calls declare_outputs_per_port() and implements
+// output(ctx, port) instead: the diagram then schedules each port on its own, so
+// that wiring the state output back to the inputs is no algebraic loop.
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,8 +35,9 @@ struct InputPort {
 struct OutputPort {
   std::string name;
   int width = 1;
-  // True when this output reads the block's inputs in outputs() at the same instant.
-  bool direct_feedthrough = true;
+  // The inputs this output reads at the same instant (its direct feedthrough), by index.
+  std::vector<int> feedthrough_inputs;
+  bool direct_feedthrough() const { return !feedthrough_inputs.empty(); }
 };
 
 class Block {
@@ -52,7 +59,11 @@ class Block {
   int input_index(const std::string& name) const;
   int output_index(const std::string& name) const;
 
-  virtual void outputs(const Context& ctx) const = 0;
+  // Computes every output port. Per-port blocks need not override it.
+  virtual void outputs(const Context& ctx) const;
+  // Computes one output port; only called for blocks that declared outputs per port.
+  virtual void output(const Context& ctx, int port) const;
+  bool outputs_per_port() const { return outputs_per_port_; }
   virtual void derivatives(const Context& /*ctx*/, VectorMap /*xdot*/) const {}
   virtual void update(const Context& /*ctx*/, VectorMap /*xd_next*/) const {}
   // Default: all states start at zero. Inputs are valid here only for blocks that
@@ -63,7 +74,11 @@ class Block {
  protected:
   Block() = default;
   int declare_input(std::string name, int width);
+  // direct_feedthrough: the output reads all inputs (true) or none (false).
   int declare_output(std::string name, int width, bool direct_feedthrough);
+  // The output reads exactly the inputs listed (by index; declare those inputs first).
+  int declare_output(std::string name, int width, std::vector<int> feedthrough_inputs);
+  void declare_outputs_per_port() { outputs_per_port_ = true; }
   void declare_continuous_state(int size) { continuous_states_ = size; }
   void declare_discrete_state(int size, SampleTime sample_time);
   void declare_initial_state_from_inputs() { initial_state_from_inputs_ = true; }
@@ -75,6 +90,7 @@ class Block {
   int discrete_states_ = 0;
   std::optional<SampleTime> sample_time_;
   bool initial_state_from_inputs_ = false;
+  bool outputs_per_port_ = false;
 };
 
 }  // namespace flotilla

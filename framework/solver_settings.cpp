@@ -1,0 +1,68 @@
+#include "framework/solver_settings.hpp"
+
+#include <cmath>
+
+#include "framework/error.hpp"
+
+namespace flotilla {
+
+std::string to_string(Method method) {
+  switch (method) {
+    case Method::kBdf: return "bdf";
+    case Method::kAdams: return "adams";
+    case Method::kRk4: return "rk4";
+  }
+  return "?";
+}
+
+std::string to_string(LinearSolver solver) {
+  switch (solver) {
+    case LinearSolver::kAutomatic: return "auto";
+    case LinearSolver::kDense: return "dense";
+    case LinearSolver::kKrylov: return "krylov";
+    case LinearSolver::kNone: return "none";
+  }
+  return "?";
+}
+
+Method parse_method(const std::string& name) {
+  if (name == "bdf") return Method::kBdf;
+  if (name == "adams") return Method::kAdams;
+  if (name == "rk4") return Method::kRk4;
+  throw DiagramError("unknown solver method '" + name + "' (expected bdf, adams or rk4)");
+}
+
+LinearSolver parse_linear_solver(const std::string& name) {
+  if (name == "auto") return LinearSolver::kAutomatic;
+  if (name == "dense") return LinearSolver::kDense;
+  if (name == "krylov") return LinearSolver::kKrylov;
+  if (name == "none") return LinearSolver::kNone;
+  throw DiagramError("unknown linear solver '" + name +
+                     "' (expected auto, dense, krylov or none)");
+}
+
+void validate(const SolverSettings& s) {
+  auto positive = [](double v, const char* what) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw DiagramError(std::string("solver: ") + what + " must be a positive number, got " +
+                         std::to_string(v));
+  };
+  positive(s.relative_tolerance, "rtol");
+  positive(s.absolute_tolerance, "atol");
+  positive(s.output_interval, "output_interval");
+  positive(s.rk4_step, "rk4_step");
+  if (!std::isfinite(s.start_time)) throw DiagramError("solver: t_start must be finite");
+  if (!(s.final_time > s.start_time) || !std::isfinite(s.final_time))
+    throw DiagramError("solver: t_final must be a finite number greater than t_start (" +
+                       std::to_string(s.start_time) + "), got " + std::to_string(s.final_time));
+  if (s.max_step < 0.0 || !std::isfinite(s.max_step))
+    throw DiagramError("solver: max_step must be >= 0 (0: no limit)");
+  if (s.initial_step < 0.0 || !std::isfinite(s.initial_step))
+    throw DiagramError("solver: initial_step must be >= 0 (0: automatic)");
+  if (s.max_steps < 1) throw DiagramError("solver: max_steps must be >= 1");
+  if (s.method == Method::kRk4 && s.linear_solver != LinearSolver::kAutomatic &&
+      s.linear_solver != LinearSolver::kNone)
+    throw DiagramError("solver: rk4 is explicit and takes no linear solver");
+}
+
+}  // namespace flotilla
