@@ -46,7 +46,7 @@ struct PortId {
 }  // namespace
 
 Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block,
-                           std::string origin) {
+                           std::string origin, std::string type) {
   if (name.empty() || name.find('.') != std::string::npos)
     throw DiagramError(with_origin(origin, "block name '" + name +
                                                "' must be non-empty and contain no '.'"));
@@ -54,7 +54,7 @@ Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block
     if (e.name == name)
       throw DiagramError(with_origin(origin, "duplicate block name '" + name +
                                                  "' (first declared at " + e.origin + ")"));
-  entries_.push_back({name, std::move(origin), std::move(block), false, ""});
+  entries_.push_back({name, std::move(origin), std::move(block), std::move(type), false, ""});
   return *entries_.back().block;
 }
 
@@ -288,6 +288,7 @@ System DiagramBuilder::build() && {
     SystemBlock sb;
     sb.name = e.name;
     sb.origin = e.origin;
+    sb.type = e.type;
     sb.state_offset = system.state_size_;
     sb.discrete_offset = system.discrete_size_;
     system.state_size_ += e.block->continuous_state_size();

@@ -25,7 +25,9 @@ namespace flotilla {
 class DiagramBuilder {
  public:
   // Adds a leaf block. `origin` says where it was declared (for error messages).
-  Block& add(const std::string& name, std::unique_ptr<Block> block, std::string origin = "");
+  // `type` is its registered type name, if any (for descriptions).
+  Block& add(const std::string& name, std::unique_ptr<Block> block, std::string origin = "",
+             std::string type = "");
   // Adds a subsystem port: a pass-through "name" with input "u" and output "y" of
   // the given width, removed when the diagram is built (its consumers read its driver).
   // `description` names it in errors, e.g. "input port 'u' of subsystem 'vessel1'".
@@ -45,6 +47,7 @@ class DiagramBuilder {
     std::string name;
     std::string origin;
     std::unique_ptr<Block> block;
+    std::string type;
     bool is_port = false;
     std::string description;
   };

@@ -17,6 +17,7 @@ namespace flotilla {
 struct SystemBlock {
   std::string name;    // full path, e.g. "vessel1/kinetics"
   std::string origin;  // where it was declared, e.g. "diagrams/a.json: /blocks/3"
+  std::string type;    // registered type name ("" for blocks added from C++ without one)
   std::unique_ptr<Block> block;
   std::vector<int> input_offsets;   // per input port: offset of its driver in the signal buffer
   std::vector<int> output_offsets;  // per output port: offset in the signal buffer

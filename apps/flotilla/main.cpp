@@ -1,1 +1,136 @@
-int main() { return 0; }
+// flotilla: run, check, list and draw block diagrams.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <csignal>
+#include <fstream>
+#include <iostream>
+
+#include "apps/flotilla/options.hpp"
+#include "apps/flotilla/progress.hpp"
+#include "framework/describe.hpp"
+#include "framework/error.hpp"
+#include "framework/registry.hpp"
+#include "framework/run_output.hpp"
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+
+extern "C" void on_signal(int) { g_interrupted.store(true); }
+
+int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOverrides& s,
+                const std::string& out_dir) {
+  flotilla::LoadedDiagram diagram = flotilla::load_diagram(d.diagram, d.load_options());
+  flotilla::SolverSettings settings = diagram.solver;
+  s.apply(settings);
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  flotilla::cli::ProgressBar bar(settings.start_time, settings.final_time);
+  flotilla::RunOptions options;
+  options.progress = [&](double t) { bar.update(t); };
+  options.interrupt = &g_interrupted;
+  const flotilla::RunResult result = flotilla::run_to_directory(diagram, settings, out_dir, options);
+  const auto& st = result.stats;
+  std::cout << "flotilla: " << to_string(result.status) << " at t = " << result.end_time << ": "
+            << st.steps << " steps, " << st.rhs_evaluations << " right-hand sides, "
+            << st.discrete_hits << " sample hits, " << st.output_rows << " rows, "
+            << st.wall_seconds << " s\n"
+            << "flotilla: wrote " << out_dir << "/signals.csv and " << out_dir << "/run.json\n";
+  if (result.status != flotilla::RunResult::Status::kCompleted) {
+    std::cerr << "flotilla: error: " << d.diagram << ": " << result.message << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+int blocks_command(const std::string& only) {
+  const auto& registry = flotilla::Registry::global();
+  bool found = false;
+  for (const flotilla::BlockType* t : registry.all()) {
+    if (!only.empty() && t->name != only) continue;
+    found = true;
+    std::cout << t->name << "  [" << t->category << "]  " << t->summary << "\n";
+    for (const auto& p : t->inputs)
+      std::cout << "    in   " << p.name << " (" << p.width << "): " << p.doc << "\n";
+    for (const auto& p : t->outputs)
+      std::cout << "    out  " << p.name << " (" << p.width << "): " << p.doc << "\n";
+    for (const auto& p : t->params)
+      std::cout << "    param " << p.name << " : " << p.type
+                << (p.default_value.empty() ? " (required)" : " = " + p.default_value) << "  "
+                << p.doc << "\n";
+    std::cout << "\n";
+  }
+  std::cout << "Inport  [subsystem]  exports an input of a subsystem file\n"
+               "    param width : integer = 1\n"
+               "Outport  [subsystem]  exports an output of a subsystem file\n"
+               "    param width : integer = 1\n";
+  if (!found && !only.empty())
+    throw flotilla::DiagramError("unknown block type '" + only + "'");
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"flotilla: block-diagram simulation with CVODE, from JSON diagram files"};
+  app.require_subcommand(1);
+
+  flotilla::cli::DiagramOptions run_diagram;
+  flotilla::cli::SolverOverrides run_solver;
+  std::string out_dir = "out/run";
+  auto* run = app.add_subcommand("run", "run a diagram: writes DIR/signals.csv and DIR/run.json");
+  run_diagram.add_to(*run);
+  run_solver.add_to(*run);
+  run->add_option("--out", out_dir, "output directory")->capture_default_str();
+
+  flotilla::cli::DiagramOptions check_diagram;
+  auto* check = app.add_subcommand(
+      "check", "build a diagram without running it; print blocks, states, sample times, order");
+  check_diagram.add_to(*check);
+
+  std::string only_type;
+  auto* blocks = app.add_subcommand("blocks", "list the block types with their ports and parameters");
+  blocks->add_option("type", only_type, "show only this type");
+
+  flotilla::cli::DiagramOptions graph_diagram;
+  std::string dot_path;
+  auto* graph = app.add_subcommand("graph", "write the diagram as Graphviz DOT");
+  graph_diagram.add_to(*graph);
+  graph->add_option("-o,--output", dot_path, "DOT file (default: standard output)");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+
+  try {
+    if (*run) return run_command(run_diagram, run_solver, out_dir);
+    if (*check) {
+      const auto diagram = flotilla::load_diagram(check_diagram.diagram, check_diagram.load_options());
+      std::cout << flotilla::describe(diagram);
+      return 0;
+    }
+    if (*blocks) return blocks_command(only_type);
+    if (*graph) {
+      const auto diagram = flotilla::load_diagram(graph_diagram.diagram, graph_diagram.load_options());
+      const std::string dot = flotilla::to_dot(diagram);
+      if (dot_path.empty()) {
+        std::cout << dot;
+      } else {
+        std::ofstream out(dot_path);
+        out << dot;
+        if (!out) throw flotilla::Error("cannot write '" + dot_path + "'");
+      }
+      return 0;
+    }
+  } catch (const flotilla::Error& e) {
+    std::cerr << "flotilla: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "flotilla: internal error: " << e.what() << "\n";
+    return 2;
+  }
+  return 0;
+}

@@ -1,0 +1,80 @@
+#include "framework/run_output.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "framework/csv_sink.hpp"
+#include "framework/error.hpp"
+
+namespace flotilla {
+
+namespace fs = std::filesystem;
+
+Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const RunResult& result) {
+  Json report;
+  report["diagram"] = diagram.file;
+  if (!diagram.name.empty()) report["name"] = diagram.name;
+  report["status"] = to_string(result.status);
+  if (!result.message.empty()) report["message"] = result.message;
+  report["end_time"] = result.end_time;
+  const RunStats& st = result.stats;
+  report["statistics"] = {
+      {"steps", st.steps},
+      {"rhs_evaluations", st.rhs_evaluations},
+      {"jacobian_evaluations", st.jacobian_evaluations},
+      {"linear_setups", st.linear_setups},
+      {"linear_iterations", st.linear_iterations},
+      {"jacobian_vector_products", st.jacobian_vector_products},
+      {"linear_rhs_evaluations", st.linear_rhs_evaluations},
+      {"nonlinear_iterations", st.nonlinear_iterations},
+      {"nonlinear_convergence_failures", st.nonlinear_convergence_failures},
+      {"error_test_failures", st.error_test_failures},
+      {"discrete_hits", st.discrete_hits},
+      {"reinitializations", st.reinitializations},
+      {"output_rows", st.output_rows},
+      {"wall_seconds", st.wall_seconds},
+  };
+  report["solver"] = {
+      {"method", to_string(s.method)},
+      {"linear_solver", to_string(s.linear_solver)},
+      {"rtol", s.relative_tolerance},
+      {"atol", s.absolute_tolerance},
+      {"max_step", s.max_step},
+      {"initial_step", s.initial_step},
+      {"max_steps", s.max_steps},
+      {"rk4_step", s.rk4_step},
+      {"t_start", s.start_time},
+      {"t_final", s.final_time},
+      {"output_interval", s.output_interval},
+  };
+  Json variants = Json::object();
+  for (const auto& v : diagram.variants) variants[v.path] = v.choice;
+  report["variants"] = variants;
+  report["parameters"] = diagram.parameters;
+  report["size"] = {{"blocks", diagram.system.blocks().size()},
+                    {"continuous_states", diagram.system.state_size()},
+                    {"discrete_states", diagram.system.discrete_state_size()},
+                    {"signals", diagram.system.signal_size()}};
+  return report;
+}
+
+RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& settings,
+                           const std::string& directory, const RunOptions& options) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) throw Error("cannot create output directory '" + directory + "': " + ec.message());
+  const std::vector<LogColumn> columns = resolve_log(diagram.system, diagram.log);
+  Simulator simulator(diagram.system, settings);
+  RunResult result;
+  {
+    CsvSink sink((fs::path(directory) / "signals.csv").string());
+    result = simulator.run(columns, sink, options);
+  }
+  const std::string report_path = (fs::path(directory) / "run.json").string();
+  std::ofstream out(report_path, std::ios::binary | std::ios::trunc);
+  out << run_report(diagram, settings, result).dump(2) << "\n";
+  if (!out) throw Error("cannot write '" + report_path + "'");
+  return result;
+}
+
+}  // namespace flotilla

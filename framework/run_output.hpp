@@ -1,0 +1,20 @@
+#pragma once
+// Runs a loaded diagram into a directory: DIR/signals.csv (the log, written as the
+// run goes) and DIR/run.json (status, statistics, settings, resolved variants).
+#include <string>
+
+#include "framework/json_loader.hpp"
+#include "framework/simulator.hpp"
+
+namespace flotilla {
+
+// Builds the run.json document.
+Json run_report(const LoadedDiagram& diagram, const SolverSettings& settings,
+                const RunResult& result);
+
+// Runs and writes DIR/signals.csv and DIR/run.json (creating DIR). A failed or
+// interrupted run still writes both: the rows logged until then, and why it stopped.
+RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& settings,
+                           const std::string& directory, const RunOptions& options = {});
+
+}  // namespace flotilla
