@@ -52,6 +52,7 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   xd_.assign(static_cast<std::size_t>(system_.discrete_state_size()), 0.0);
   xd_next_ = xd_;
   hitting_.assign(blocks.size(), 0);
+  hit_times_.assign(system_.sample_times().size(), 0.0);
   blocks_by_rate_.resize(system_.sample_times().size());
   input_slices_.resize(blocks.size());
   output_slices_.resize(blocks.size());
@@ -80,13 +81,21 @@ Simulator::Simulator(const System& system, SolverSettings settings)
 
 void Simulator::compute_outputs(const std::vector<OutputStep>& steps, bool at_hit) {
   const auto& blocks = system_.blocks();
+  const double t = shared_.time;
   for (const OutputStep& step : steps) {
-    const Block& block = *blocks[step.block].block;
-    if (block.is_discrete() && !(at_hit && hitting_[step.block])) continue;
+    const SystemBlock& sb = blocks[step.block];
+    const Block& block = *sb.block;
+    if (block.is_discrete()) {
+      if (!(at_hit && hitting_[step.block])) continue;
+      // A discrete block sees its own tick exactly, even when another rate's hit
+      // within rounding of it was taken as the event time.
+      shared_.time = hit_times_[sb.sample_time_index];
+    }
     if (step.port < 0)
       block.outputs(contexts_[step.block]);
     else
       block.output(contexts_[step.block], step.port);
+    shared_.time = t;
   }
 }
 
@@ -192,6 +201,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
       for (int b : blocks_by_rate_[s]) hitting_[b] = hit ? 1 : 0;
       any_hit = any_hit || hit;
     }
+    for (std::size_t s = 0; s < rates.size(); ++s) hit_times_[s] = rates[s].hit(next_k[s]);
     const bool log_now = same_time(log_time(), t);
     if (!outputs_ready) {
       shared_.time = t;
@@ -208,6 +218,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
     xd_next_ = xd_;
     for (std::size_t s = 0; s < rates.size(); ++s) {
       if (!same_time(rates[s].hit(next_k[s]), t)) continue;
+      shared_.time = hit_times_[s];
       for (int b : blocks_by_rate_[s]) {
         const SystemBlock& sb = blocks[b];
         const int n = sb.block->discrete_state_size();
@@ -215,6 +226,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
       }
       ++next_k[s];
     }
+    shared_.time = t;
     std::copy(xd_next_.begin(), xd_next_.end(), xd_.begin());
     std::fill(hitting_.begin(), hitting_.end(), 0);
     integrator->reset(t, x_);

@@ -91,6 +91,7 @@ class Simulator final : private OdeSystem {
   std::vector<int> stateful_blocks_;          // blocks with continuous state
   std::vector<std::vector<int>> blocks_by_rate_;  // discrete blocks by sample time index
   std::vector<char> hitting_;                 // per block: hits at the current event
+  std::vector<double> hit_times_;             // per rate: its tick time at the current event
 };
 
 }  // namespace flotilla

@@ -7,6 +7,7 @@ file(GLOB FLOTILLA_TEST_SUPPORT CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/framewor
 add_executable(flotilla_tests ${FLOTILLA_TEST_SOURCES} ${FLOTILLA_TEST_SUPPORT})
 target_link_libraries(flotilla_tests PRIVATE flotilla_blocks flotilla_framework GTest::gtest_main
                       flotilla_warnings)
+target_include_directories(flotilla_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(flotilla_tests PRIVATE
   FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLOTILLA_BINARY="$<TARGET_FILE:flotilla>")
