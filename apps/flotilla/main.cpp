@@ -31,6 +31,7 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
   options.interrupt = &g_interrupted;
   const flotilla::RunResult result = flotilla::run_to_directory(diagram, settings, out_dir, options);
   const auto& st = result.stats;
+  std::cout.precision(10);
   std::cout << "flotilla: " << to_string(result.status) << " at t = " << result.end_time << ": "
             << st.steps << " steps, " << st.rhs_evaluations << " right-hand sides, "
             << st.discrete_hits << " sample hits, " << st.output_rows << " rows, "
