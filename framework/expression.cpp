@@ -1,6 +1,7 @@
 #include "framework/expression.hpp"
 
 #include <cctype>
+#include <charconv>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -112,10 +113,11 @@ class Parser {
     fail("unexpected '" + std::string(1, c) + "'");
   }
   double number() {
-    const char* begin = text_.c_str() + pos_;
-    char* end = nullptr;
-    const double v = std::strtod(begin, &end);
-    if (end == begin) fail("expected a number");
+    // Decimal only (std::from_chars takes no hexadecimal, infinities or NaN here).
+    const char* begin = text_.data() + pos_;
+    double v = 0.0;
+    const auto [end, ec] = std::from_chars(begin, text_.data() + text_.size(), v);
+    if (ec != std::errc() || end == begin) fail("expected a number");
     pos_ += static_cast<std::size_t>(end - begin);
     return v;
   }

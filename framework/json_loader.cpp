@@ -1,5 +1,6 @@
 #include "framework/json_loader.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -237,7 +238,8 @@ class Loader {
 
   Scope load_file(const std::string& file, const Json& root, const std::string& prefix,
                   std::map<std::string, Json> bound, const std::map<std::string, std::string>& bound_variants,
-                  LoadedDiagram* top) {
+                  LoadedDiagram* top, std::vector<std::string>* inports = nullptr,
+                  std::vector<std::string>* outports = nullptr) {
     const fs::path canonical = fs::weakly_canonical(fs::path(file));
     for (const auto& f : stack_)
       if (f == canonical.string())
@@ -251,6 +253,11 @@ class Loader {
         throw DiagramError(file + ": /parameters: expected an object {name: value}, got " +
                            type_name(root["parameters"]));
       declared = &root["parameters"];
+      for (const auto& [pname, value] : declared->items())
+        if (!std::regex_match(pname, name_pattern()) || pname == "pi" || pname == "e")
+          throw DiagramError(file + ": /parameters/" + pname + ": parameter name '" + pname +
+                             "' must be a letter or '_' followed by letters, digits or '_' (and "
+                             "not pi or e, the constants)");
     }
     Scope scope(file, declared, std::move(bound));
 
@@ -264,12 +271,27 @@ class Loader {
                            type_name(variants));
       for (const auto& [vname, spec] : variants.items()) {
         const std::string vpath = "/variants/" + vname;
+        if (!std::regex_match(vname, name_pattern()))
+          throw DiagramError(file + ": " + vpath + ": variant name '" + vname +
+                             "' must be a letter or '_' followed by letters, digits or '_'");
         check_object(spec, file, vpath, "a variant {\"default\", \"choices\"}",
                      {"default", "choices", "description"});
         if (!spec.contains("choices") || !spec["choices"].is_object() || spec["choices"].empty())
           throw DiagramError(file + ": " + vpath + "/choices: expected an object of named choices");
         std::vector<std::string> choices;
-        for (const auto& [c, fragment] : spec["choices"].items()) choices.push_back(c);
+        for (const auto& [c, fragment] : spec["choices"].items()) {
+          choices.push_back(c);
+          const std::string cp = vpath + "/choices/" + c;
+          check_object(fragment, file, cp, "a choice {\"blocks\", \"connections\"}",
+                       {"blocks", "connections", "description"});
+          for (const char* key : {"blocks", "connections"})
+            if (fragment.contains(key)) array_at(fragment, key, file, cp);
+        }
+        if (spec.contains("default") &&
+            !spec["choices"].contains(string_at(spec, "default", file, vpath)))
+          throw DiagramError(file + ": " + vpath + "/default: no choice '" +
+                             spec["default"].get<std::string>() + "' (choices: " + join(choices) +
+                             ")");
         std::string choice;
         std::string source;
         if (spec.contains("default")) {
@@ -325,9 +347,16 @@ class Loader {
         if (!ref.is_string())
           throw DiagramError(file + ": /log/" + column +
                              ": expected a signal reference \"block.port\", got " + type_name(ref));
+        if (column.empty() || column.find_first_of(",\"\n\r") != std::string::npos)
+          throw DiagramError(file + ": /log/" + column +
+                             ": a column name must be non-empty, without commas, quotes or line breaks");
         top->log.emplace_back(column, log_reference(file, ref.get<std::string>(), "/log/" + column,
                                                     locals));
       }
+    }
+    for (const auto& [name, local] : locals) {
+      if (inports != nullptr && local.kind == Kind::kInport) inports->push_back(name);
+      if (outports != nullptr && local.kind == Kind::kOutport) outports->push_back(name);
     }
     stack_.pop_back();
     return scope;
@@ -403,15 +432,9 @@ class Loader {
           throw DiagramError(origin + "/variants/" + k + ": subsystem '" + local.file +
                              "' has no variant '" + k + "'");
       }
-      // Its exported ports, for connection checks.
-      if (sub_root.contains("blocks") && sub_root["blocks"].is_array())
-        for (const auto& b : sub_root["blocks"])
-          if (b.is_object() && b.contains("type") && b["type"].is_string() && b.contains("name") &&
-              b["name"].is_string()) {
-            if (b["type"] == "Inport") local.inports.push_back(b["name"].get<std::string>());
-            if (b["type"] == "Outport") local.outports.push_back(b["name"].get<std::string>());
-          }
-      load_file(local.file, sub_root, full + "/", std::move(bound), bound_variants, nullptr);
+      // Its exported ports (Inport/Outport blocks, those of active variant choices included).
+      load_file(local.file, sub_root, full + "/", std::move(bound), bound_variants, nullptr,
+                &local.inports, &local.outports);
       locals.emplace(name, std::move(local));
       return;
     }
@@ -432,12 +455,21 @@ class Loader {
       const bool in = type == "Inport";
       const std::string owner = prefix.empty() ? "the top-level diagram" : "subsystem '" +
                                                                                prefix.substr(0, prefix.size() - 1) + "'";
-      builder_.add_port(full, static_cast<int>(width),
-                        std::string(in ? "input" : "output") + " port '" + name + "' of " + owner,
-                        origin);
+      std::string description =
+          std::string(in ? "input" : "output") + " port '" + name + "' of " + owner;
+      if (prefix.empty() && in)
+        description += " (an Inport exports an input of a subsystem file; in the diagram that is "
+                       "run, nothing drives it)";
+      builder_.add_port(full, static_cast<int>(width), description, origin);
       local.kind = in ? Kind::kInport : Kind::kOutport;
       locals.emplace(name, std::move(local));
       return;
+    }
+    if (Registry::global().find(type) == nullptr) {
+      std::string known;
+      for (const BlockType* t : Registry::global().all()) known += (known.empty() ? "" : ", ") + t->name;
+      throw DiagramError(origin + "/type: unknown block type '" + type + "' (known types: " + known +
+                         ", Inport, Outport; `flotilla blocks` lists them)");
     }
     check_widths(params, origin + "/params");
     builder_.add(full, Registry::global().make(type, Params(params, origin + "/params")), origin,
@@ -539,7 +571,7 @@ class Loader {
                          type_name(to));
     }
     for (const auto& [target, tpath] : targets)
-      builder_.connect(src, endpoint(file, target, false, tpath, prefix, locals), file + ": " + tpath);
+      builder_.connect(src, endpoint(file, target, false, tpath, prefix, locals), file + ": " + path);
   }
 
   std::string log_reference(const std::string& file, const std::string& ref, const std::string& path,
@@ -561,8 +593,13 @@ class Loader {
                            "' (its outputs: " + join(it->second.outports) + ")");
       return block + "/" + p + ".y" + index;
     }
-    if (it->second.kind == Kind::kInport || it->second.kind == Kind::kOutport)
+    if (it->second.kind == Kind::kInport || it->second.kind == Kind::kOutport) {
+      if (!port.empty() && port != "y")
+        throw DiagramError(file + ": " + path + ": '" + block + "' is an " +
+                           (it->second.kind == Kind::kInport ? "Inport" : "Outport") +
+                           " with one signal; write '" + block + "'");
       return block + ".y" + index;
+    }
     return ref;
   }
 
@@ -572,7 +609,9 @@ class Loader {
     check_object(root["solver"], file, "/solver", "an object of solver settings",
                  {"method", "linear_solver", "rtol", "atol", "max_step", "initial_step", "max_steps",
                   "rk4_step", "t_start", "t_final", "output_interval", "comment"});
-    const Json solver = scope.resolve(root["solver"], "/solver");
+    Json raw = root["solver"];
+    raw.erase("comment");
+    const Json solver = scope.resolve(raw, "/solver");
     Params p(solver, file + ": /solver");
     try {
       if (p.has("method")) s.method = parse_method(p.string("method"));

@@ -13,3 +13,17 @@ target_compile_definitions(flotilla_tests PRIVATE
   FLOTILLA_BINARY="$<TARGET_FILE:flotilla>")
 add_dependencies(flotilla_tests flotilla)
 gtest_discover_tests(flotilla_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The diagram schema: every diagrams/**/*.json validates against schema/diagram.schema.json,
+# wrong documents are rejected, and its block types and parameters match `flotilla blocks`.
+# Debian's python3 (with python3-jsonschema, from scripts/setup.sh), not a python3 found first
+# on PATH (e.g. a pyenv build without jsonschema).
+find_program(FLOTILLA_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FLOTILLA_SYSTEM_PYTHON)
+  message(WARNING "/usr/bin/python3 not found: the test schema.validates_every_diagram will fail "
+                  "(scripts/setup.sh installs python3-jsonschema)")
+endif()
+add_test(NAME schema.validates_every_diagram
+         COMMAND ${FLOTILLA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_diagrams.py
+                 ${PROJECT_SOURCE_DIR} $<TARGET_FILE:flotilla>)
+set_tests_properties(schema.validates_every_diagram PROPERTIES TIMEOUT 120)
