@@ -1,6 +1,7 @@
 #include "framework/block.hpp"
 
 #include "framework/error.hpp"
+#include "framework/format.hpp"
 
 namespace flotilla {
 
@@ -56,10 +57,10 @@ void Block::output(const Context&, int) const {
 
 void Block::declare_discrete_state(int size, SampleTime sample_time) {
   if (!(sample_time.period > 0.0))
-    throw DiagramError("sample period must be positive, got " + std::to_string(sample_time.period));
+    throw DiagramError("sample period must be positive, got " + format_number(sample_time.period));
   if (!(sample_time.offset >= 0.0) || !(sample_time.offset < sample_time.period))
     throw DiagramError("sample offset must be in [0, period), got " +
-                       std::to_string(sample_time.offset));
+                       format_number(sample_time.offset));
   discrete_states_ = size;
   sample_time_ = sample_time;
 }

@@ -8,6 +8,7 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 
@@ -16,6 +17,14 @@
 namespace flotilla {
 
 namespace {
+
+// CVodeGetReturnFlagName returns a malloc'ed string.
+std::string flag_name(int flag) {
+  char* name = CVodeGetReturnFlagName(flag);
+  std::string out = name != nullptr ? name : "unknown flag";
+  std::free(name);
+  return out;
+}
 
 int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
   auto* system = static_cast<OdeSystem*>(user_data);
@@ -61,7 +70,7 @@ void CvodeIntegrator::record_error(const char* function, const char* message) {
 
 void CvodeIntegrator::check(int flag, const char* call) const {
   if (flag < 0)
-    throw Error(std::string("cvode: ") + call + " failed (" + CVodeGetReturnFlagName(flag) +
+    throw Error(std::string("cvode: ") + call + " failed (" + flag_name(flag) +
                 ")" + (last_error_.empty() ? "" : ": " + last_error_));
 }
 
@@ -106,7 +115,7 @@ void CvodeIntegrator::advance(double tout, double tstop, std::span<double> x) {
     CVodeGetCurrentTime(memory_, &t_current);
     std::ostringstream msg;
     msg.precision(10);
-    msg << "solver failed at t = " << t_current << ": " << CVodeGetReturnFlagName(flag);
+    msg << "solver failed at t = " << t_current << ": " << flag_name(flag);
     if (!last_error_.empty()) msg << " (" << last_error_ << ")";
     throw SolverError(msg.str(), t_current);
   }

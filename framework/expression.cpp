@@ -1,5 +1,7 @@
 #include "framework/expression.hpp"
 
+#include "framework/format.hpp"
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -101,7 +103,7 @@ class Parser {
         if (!eat(']')) fail("expected ']'");
         if (!value.is_array()) fail("'" + name + "' is not an array, it cannot be indexed");
         if (index < 0 || std::floor(index) != index || index >= static_cast<double>(value.size()))
-          fail("index " + std::to_string(index) + " out of range for '" + name + "' of size " +
+          fail("index " + format_number(index) + " out of range for '" + name + "' of size " +
                std::to_string(value.size()) + " (indices are 0-based)");
         value = Json(value[static_cast<std::size_t>(index)]);
       }

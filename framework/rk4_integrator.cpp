@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "framework/error.hpp"
+#include "framework/format.hpp"
 
 namespace flotilla {
 
@@ -25,7 +26,7 @@ void Rk4Integrator::reset(double t, std::span<const double> x) {
 void Rk4Integrator::call(double t, const double* x, double* xdot) {
   ++evaluations_;
   if (system_.rhs(t, x, xdot) != 0)
-    throw SolverError("rk4: the right-hand side is not finite at t = " + std::to_string(t), t);
+    throw SolverError("rk4: the right-hand side is not finite at t = " + format_number(t), t);
 }
 
 void Rk4Integrator::advance(double tout, double /*tstop*/, std::span<double> x) {

@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "framework/error.hpp"
+#include "framework/format.hpp"
 
 namespace flotilla {
 
@@ -240,7 +241,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
     while (t < tf && !same_time(t, tf)) {
       if (options.interrupt != nullptr && options.interrupt->load()) {
         result.status = RunResult::Status::kInterrupted;
-        result.message = "interrupted at t = " + std::to_string(t);
+        result.message = "interrupted at t = " + format_number(t);
         break;
       }
       const double t_stop = std::min(next_hit(), tf);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "framework/error.hpp"
+#include "framework/format.hpp"
 
 namespace flotilla {
 
@@ -45,7 +46,7 @@ void validate(const SolverSettings& s) {
   auto positive = [](double v, const char* what) {
     if (!(v > 0.0) || !std::isfinite(v))
       throw DiagramError(std::string("solver: ") + what + " must be a positive number, got " +
-                         std::to_string(v));
+                         format_number(v));
   };
   positive(s.relative_tolerance, "rtol");
   positive(s.absolute_tolerance, "atol");
@@ -54,7 +55,7 @@ void validate(const SolverSettings& s) {
   if (!std::isfinite(s.start_time)) throw DiagramError("solver: t_start must be finite");
   if (!(s.final_time > s.start_time) || !std::isfinite(s.final_time))
     throw DiagramError("solver: t_final must be a finite number greater than t_start (" +
-                       std::to_string(s.start_time) + "), got " + std::to_string(s.final_time));
+                       format_number(s.start_time) + "), got " + format_number(s.final_time));
   if (s.max_step < 0.0 || !std::isfinite(s.max_step))
     throw DiagramError("solver: max_step must be >= 0 (0: no limit)");
   if (s.initial_step < 0.0 || !std::isfinite(s.initial_step))

@@ -1,5 +1,6 @@
 #include "blocks/generic/gain.hpp"
 
+#include "blocks/generic/param_helpers.hpp"
 #include "framework/registry.hpp"
 
 namespace flotilla::blocks {
@@ -21,6 +22,7 @@ void Gain::outputs(const Context& ctx) const {
     ctx.output(0).noalias() = matrix_ * ctx.input(0);
 }
 
+// clang-format off
 FLOTILLA_REGISTER_BLOCK(gain, {
   .name = "Gain",
   .category = "math",
@@ -31,10 +33,11 @@ FLOTILLA_REGISTER_BLOCK(gain, {
   .outputs = {{"y", "width, or rows of K", "K u (direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
     if (p.raw("gain").is_number())
-      return std::make_unique<Gain>(p.scalar("gain"), static_cast<int>(p.integer("width", 1)));
+      return std::make_unique<Gain>(p.scalar("gain"), detail::width_param(p, "width", 1));
     if (p.has("width")) throw p.error("width", "only allowed when the gain is a number");
     return std::make_unique<Gain>(p.matrix("gain"));
   },
 })
+// clang-format on
 
 }  // namespace flotilla::blocks

@@ -1,5 +1,6 @@
 #include "blocks/generic/integrator.hpp"
 
+#include "blocks/generic/param_helpers.hpp"
 #include "framework/registry.hpp"
 
 namespace flotilla::blocks {
@@ -20,6 +21,7 @@ void Integrator::initial_conditions(const Context&, VectorMap x0, VectorMap) con
   x0 = initial_condition_;
 }
 
+// clang-format off
 FLOTILLA_REGISTER_BLOCK(integrator, {
   .name = "Integrator",
   .category = "continuous",
@@ -29,7 +31,7 @@ FLOTILLA_REGISTER_BLOCK(integrator, {
   .inputs = {{"u", "width", "the derivative"}},
   .outputs = {{"y", "width", "the state x (no feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    const int width = static_cast<int>(p.integer("width", 1));
+    const int width = detail::width_param(p, "width", 1);
     if (!p.has("initial_condition"))
       return std::make_unique<Integrator>(Eigen::VectorXd::Zero(width));
     if (p.raw("initial_condition").is_number())
@@ -38,5 +40,6 @@ FLOTILLA_REGISTER_BLOCK(integrator, {
     return std::make_unique<Integrator>(p.vector("initial_condition"));
   },
 })
+// clang-format on
 
 }  // namespace flotilla::blocks

@@ -1,0 +1,44 @@
+#include "blocks/generic/sum.hpp"
+
+#include "blocks/generic/param_helpers.hpp"
+#include "framework/registry.hpp"
+
+namespace flotilla::blocks {
+
+Sum::Sum(const std::string& signs, int width) {
+  if (signs.empty())
+    throw DiagramError("signs must have one '+' or '-' per input, e.g. \"+-\", got \"\"");
+  for (char c : signs) {
+    if (c != '+' && c != '-')
+      throw DiagramError("signs must contain only '+' and '-', one per input, got \"" + signs +
+                         "\"");
+    signs_.push_back(c == '+' ? 1.0 : -1.0);
+  }
+  for (std::size_t i = 0; i < signs_.size(); ++i) declare_input("u" + std::to_string(i + 1), width);
+  declare_output("y", width, true);
+}
+
+void Sum::outputs(const Context& ctx) const {
+  VectorMap y = ctx.output(0);
+  y = signs_[0] * ctx.input(0);
+  for (std::size_t i = 1; i < signs_.size(); ++i) y += signs_[i] * ctx.input(static_cast<int>(i));
+}
+
+// clang-format off
+FLOTILLA_REGISTER_BLOCK(sum, {
+  .name = "Sum",
+  .category = "math",
+  .summary = "y = s1 u1 + s2 u2 + ..., with signs such as \"+-+\"",
+  .params = {{"signs", "string", "++",
+              "one '+' or '-' per input; its length is the number of inputs"},
+             {"width", "integer", "1", "width of every input and of y"}},
+  .inputs = {{"u1, u2, ...", "width", "the terms, one per character of signs"}},
+  .outputs = {{"y", "width", "the signed sum (direct feedthrough)"}},
+  .make = [](const Params& p) -> std::unique_ptr<Block> {
+    return std::make_unique<Sum>(p.string("signs", "++"),
+                                 detail::width_param(p, "width", 1));
+  },
+})
+// clang-format on
+
+}  // namespace flotilla::blocks

@@ -1,0 +1,20 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "framework/block.hpp"
+
+namespace flotilla::blocks {
+
+// y = s1 u1 + s2 u2 + ... + sn un, with the signs s_i given as a string such as "+-+"
+// (one character per input, '+' or '-'). Inputs u1..un and y all have `width`.
+class Sum final : public Block {
+ public:
+  Sum(const std::string& signs, int width);
+  void outputs(const Context& ctx) const override;
+
+ private:
+  std::vector<double> signs_;
+};
+
+}  // namespace flotilla::blocks

@@ -1,0 +1,62 @@
+#pragma once
+// Helpers shared by the block tests: making a block through the registry, checking
+// a DiagramError's message, and reading port feedthrough.
+#include <gtest/gtest.h>
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include "framework/error.hpp"
+#include "framework/params.hpp"
+#include "framework/registry.hpp"
+
+namespace flotilla::testing {
+
+inline constexpr const char* kParamsWhere = "test.json: /blocks/0/params";
+
+// Makes a block of `type` through the registry, as the diagram loader does.
+inline std::unique_ptr<Block> make_block(const std::string& type, const Json& params) {
+  return Registry::global().make(type, Params(params, kParamsWhere));
+}
+
+// Whether an output port reads the block's inputs at the same instant.
+template <class Port>
+bool has_feedthrough(const Port& port) {
+  if constexpr (requires { port.direct_feedthrough(); })
+    return port.direct_feedthrough();
+  else
+    return port.direct_feedthrough;
+}
+
+// A vector of NaN: fed to the inputs of a block whose outputs must not read them.
+inline Eigen::VectorXd nan_vector(int n) {
+  return Eigen::VectorXd::Constant(n, std::numeric_limits<double>::quiet_NaN());
+}
+
+}  // namespace flotilla::testing
+
+// Expects `statement` to throw a flotilla::DiagramError whose message contains `fragment`.
+#define EXPECT_DIAGRAM_ERROR(statement, fragment)                                        \
+  do {                                                                                   \
+    bool thrown_ = false;                                                                \
+    try {                                                                                \
+      statement;                                                                         \
+    } catch (const ::flotilla::DiagramError& error_) {                                   \
+      thrown_ = true;                                                                    \
+      EXPECT_NE(std::string(error_.what()).find(fragment), std::string::npos)            \
+          << "message: " << error_.what() << "\nexpected it to contain: " << (fragment); \
+    }                                                                                    \
+    EXPECT_TRUE(thrown_) << "expected a DiagramError from: " #statement;                 \
+  } while (false)
+
+// Expects Registry::make to reject an unknown parameter `bogus` added to valid `params`.
+#define EXPECT_REJECTS_UNKNOWN_PARAMETER(type, params)                                   \
+  do {                                                                                   \
+    ::flotilla::Json with_bogus_ = (params);                                             \
+    with_bogus_["bogus"] = 1;                                                            \
+    EXPECT_DIAGRAM_ERROR(::flotilla::testing::make_block(type, with_bogus_),             \
+                         "test.json: /blocks/0/params/bogus: unknown parameter 'bogus' " \
+                         "for block type " type);                                        \
+  } while (false)
