@@ -52,7 +52,7 @@ TEST(Integrator, Registry) {
   EXPECT_DIAGRAM_ERROR(make_block("Integrator", {{"initial_condition", {1.0, 2.0}}, {"width", 3}}),
                        "test.json: /blocks/0/params/initial_condition: expected 3 numbers, got 2");
   EXPECT_DIAGRAM_ERROR(make_block("Integrator", {{"width", 0}}),
-                       "input port 'u' must have width >= 1");
+                       "test.json: /blocks/0/params/width: expected a width >= 1, got 0");
   EXPECT_REJECTS_UNKNOWN_PARAMETER("Integrator", Json::object());
 }
 
@@ -187,9 +187,9 @@ TEST(FirstOrderFilter, StartsAtItsInput) {
 
 TEST(FirstOrderFilter, RejectsBadTimeConstants) {
   EXPECT_DIAGRAM_ERROR(blocks::FirstOrderFilter f(0.0, Eigen::Vector2d::Zero()),
-                       "time_constant must be a positive number, got 0.0");
+                       "time_constant must be a positive number, got 0");
   EXPECT_DIAGRAM_ERROR(blocks::FirstOrderFilter f(-1.0, 2, true),
-                       "time_constant must be a positive number, got -1.0");
+                       "time_constant must be a positive number, got -1");
   EXPECT_DIAGRAM_ERROR(blocks::FirstOrderFilter f(1.0, 0, false), "width must be >= 1, got 0");
 }
 

@@ -263,7 +263,7 @@ TEST(Saturation, Clamps) {
 
 TEST(Saturation, RejectsBadBounds) {
   EXPECT_DIAGRAM_ERROR(blocks::Saturation s(Eigen::Vector2d(0.0, 3.0), Eigen::Vector2d(1.0, 2.0)),
-                       "expected lower <= upper, got lower[1] = 3.0 > upper[1] = 2.0");
+                       "expected lower <= upper, got lower[1] = 3 > upper[1] = 2");
   EXPECT_DIAGRAM_ERROR(
       blocks::Saturation s(Eigen::Vector2d(0.0, 0.0), Eigen::Vector3d(1.0, 1.0, 1.0)),
       "lower and upper must have the same length, got 2 and 3");
