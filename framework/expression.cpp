@@ -72,7 +72,18 @@ class Parser {
       else return v;
     }
   }
+  // Recursion is bounded, so that no expression can exhaust the stack.
+  struct Depth {
+    explicit Depth(Parser& p) : parser(p) {
+      if (++parser.depth_ > kMaxDepth) parser.fail("nested deeper than 100 levels");
+    }
+    ~Depth() { --parser.depth_; }
+    Parser& parser;
+  };
+  static constexpr int kMaxDepth = 100;
+
   double unary() {
+    Depth guard(*this);
     if (eat('-')) return -unary();
     if (eat('+')) return unary();
     return power();
@@ -153,6 +164,7 @@ class Parser {
   const std::string& text_;
   const NameLookup& lookup_;
   std::size_t pos_ = 0;
+  int depth_ = 0;
 };
 
 }  // namespace

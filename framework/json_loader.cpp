@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <regex>
+#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -33,6 +33,37 @@ std::string type_name(const Json& v) {
   return "an object";
 }
 
+// A letter or '_' followed by letters, digits or '_' (at most 256 characters).
+bool is_identifier(const std::string& s) {
+  if (s.empty() || s.size() > 256) return false;
+  auto alpha = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (!alpha(s[0])) return false;
+  return std::all_of(s.begin(), s.end(), [&](char c) {
+    return alpha(c) || std::isdigit(static_cast<unsigned char>(c));
+  });
+}
+
+// nlohmann's parser and the loader recurse per nesting level; deeper documents are refused
+// before parsing so that no input can exhaust the stack.
+constexpr int kMaxNesting = 200;
+
+int nesting_depth(const std::string& text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+    else if (c == ']' || c == '}') --depth;
+  }
+  return deepest;
+}
+
 // Reads and parses a file; errors give line and column.
 Json read_json(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -40,8 +71,27 @@ Json read_json(const std::string& path) {
   std::stringstream buffer;
   buffer << in.rdbuf();
   const std::string text = buffer.str();
+  if (nesting_depth(text) > kMaxNesting)
+    throw DiagramError(path + ": arrays and objects nested deeper than " +
+                       std::to_string(kMaxNesting) + " levels");
   try {
     return Json::parse(text);
+  } catch (const Json::out_of_range& e) {
+    // nlohmann names the number ("number overflow parsing '1e999'"); find it for a line.
+    std::string where;
+    const std::string what = e.what();
+    const auto open = what.find('\'');
+    const auto close = what.rfind('\'');
+    if (open != std::string::npos && close > open + 1) {
+      const std::string number = what.substr(open + 1, close - open - 1);
+      if (const auto at = text.find(number); at != std::string::npos) {
+        const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(at), '\n');
+        const auto line_start = text.rfind('\n', at);
+        const auto column = at - (line_start == std::string::npos ? 0 : line_start + 1) + 1;
+        where = "line " + std::to_string(line) + ", column " + std::to_string(column) + ": ";
+      }
+    }
+    throw DiagramError(path + ": " + where + "a number does not fit a double (" + what + ")");
   } catch (const Json::parse_error& e) {
     std::size_t line = 1, column = 1;
     for (std::size_t i = 0; i + 1 < e.byte && i < text.size(); ++i) {
@@ -59,10 +109,7 @@ Json read_json(const std::string& path) {
   }
 }
 
-const std::regex& name_pattern() {
-  static const std::regex pattern("[A-Za-z_][A-Za-z0-9_]*");
-  return pattern;
-}
+
 
 // The parameters of one diagram file instance: declared defaults, instance bindings,
 // evaluated on demand (expressions may reference other parameters), cycles reported.
@@ -82,8 +129,8 @@ class Scope {
       return cache_[name] = value;
     }
     if (declared_ == nullptr || !declared_->contains(name))
-      throw DiagramError(file_ + ": unknown parameter '" + name + "' (parameters here: " +
-                         join(names()) + ")");
+      throw DiagramError("unknown parameter '" + name + "' (parameters here: " + join(names()) +
+                         ")");
     if (!in_progress_.insert(name).second)
       throw DiagramError(file_ + ": /parameters/" + name + ": parameter '" + name +
                          "' is defined in terms of itself");
@@ -254,7 +301,7 @@ class Loader {
                            type_name(root["parameters"]));
       declared = &root["parameters"];
       for (const auto& [pname, value] : declared->items())
-        if (!std::regex_match(pname, name_pattern()) || pname == "pi" || pname == "e")
+        if (!is_identifier(pname) || pname == "pi" || pname == "e")
           throw DiagramError(file + ": /parameters/" + pname + ": parameter name '" + pname +
                              "' must be a letter or '_' followed by letters, digits or '_' (and "
                              "not pi or e, the constants)");
@@ -271,7 +318,7 @@ class Loader {
                            type_name(variants));
       for (const auto& [vname, spec] : variants.items()) {
         const std::string vpath = "/variants/" + vname;
-        if (!std::regex_match(vname, name_pattern()))
+        if (!is_identifier(vname))
           throw DiagramError(file + ": " + vpath + ": variant name '" + vname +
                              "' must be a letter or '_' followed by letters, digits or '_'");
         check_object(spec, file, vpath, "a variant {\"default\", \"choices\"}",
@@ -300,7 +347,7 @@ class Loader {
         }
         if (auto it = bound_variants.find(vname); it != bound_variants.end()) {
           choice = it->second;
-          source = "the instance binding of '" + prefix + "'";
+          source = "the binding at " + instance_origins_.back() + "/variants/" + vname;
         }
         const std::string full = prefix + vname;
         for (const std::string& key : {vname, full})
@@ -368,7 +415,7 @@ class Loader {
                  {"name", "type", "params", "subsystem", "variants", "description", "comment"});
     if (!spec.contains("name")) throw DiagramError(file + ": " + path + ": missing \"name\"");
     const std::string name = string_at(spec, "name", file, path);
-    if (!std::regex_match(name, name_pattern()))
+    if (!is_identifier(name))
       throw DiagramError(file + ": " + path + "/name: block name '" + name +
                          "' must be a letter or '_' followed by letters, digits or '_'");
     if (auto it = locals.find(name); it != locals.end())
@@ -433,8 +480,16 @@ class Loader {
                              "' has no variant '" + k + "'");
       }
       // Its exported ports (Inport/Outport blocks, those of active variant choices included).
-      load_file(local.file, sub_root, full + "/", std::move(bound), bound_variants, nullptr,
-                &local.inports, &local.outports);
+      // An error inside it also says which instance, declared where, brought it in.
+      try {
+        instance_origins_.push_back(origin);
+        load_file(local.file, sub_root, full + "/", std::move(bound), bound_variants, nullptr,
+                  &local.inports, &local.outports);
+        instance_origins_.pop_back();
+      } catch (const DiagramError& e) {
+        throw DiagramError(std::string(e.what()) + "\n  in subsystem instance '" + full +
+                           "' (" + origin + ")");
+      }
       locals.emplace(name, std::move(local));
       return;
     }
@@ -634,8 +689,8 @@ class Loader {
     s.output_interval = p.scalar("output_interval", s.output_interval);
     try {
       validate(s);
-    } catch (const DiagramError& e) {
-      throw DiagramError(file + ": /solver: " + e.what());
+    } catch (const SolverSettingError& e) {
+      throw DiagramError(file + ": /solver/" + e.key() + ": " + e.what());
     }
     return s;
   }
@@ -643,6 +698,7 @@ class Loader {
   const LoadOptions& options_;
   DiagramBuilder builder_;
   std::vector<std::string> stack_;
+  std::vector<std::string> instance_origins_;  // where each open subsystem instance is declared
   std::vector<VariantInfo> variants_;
   std::set<std::string> used_variant_overrides_;
 };
@@ -663,8 +719,13 @@ LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options) 
 }
 
 Json parse_command_line_value(const std::string& text) {
+  if (nesting_depth(text) > kMaxNesting)
+    throw DiagramError("'" + text.substr(0, 40) + "...': nested deeper than " +
+                       std::to_string(kMaxNesting) + " levels");
   try {
     return Json::parse(text);
+  } catch (const Json::out_of_range& e) {
+    throw DiagramError("'" + text + "': a number does not fit a double");
   } catch (const Json::parse_error&) {
     return Json("=" + text);
   }

@@ -43,27 +43,28 @@ LinearSolver parse_linear_solver(const std::string& name) {
 }
 
 void validate(const SolverSettings& s) {
-  auto positive = [](double v, const char* what) {
-    if (!(v > 0.0) || !std::isfinite(v))
-      throw DiagramError(std::string("solver: ") + what + " must be a positive number, got " +
-                         format_number(v));
+  auto fail = [](const char* key, const std::string& what) {
+    throw SolverSettingError(key, std::string(key) + " " + what);
+  };
+  auto positive = [&](double v, const char* key) {
+    if (!(v > 0.0) || !std::isfinite(v)) fail(key, "must be a positive number, got " + format_number(v));
   };
   positive(s.relative_tolerance, "rtol");
   positive(s.absolute_tolerance, "atol");
   positive(s.output_interval, "output_interval");
   positive(s.rk4_step, "rk4_step");
-  if (!std::isfinite(s.start_time)) throw DiagramError("solver: t_start must be finite");
+  if (!std::isfinite(s.start_time)) fail("t_start", "must be finite");
   if (!(s.final_time > s.start_time) || !std::isfinite(s.final_time))
-    throw DiagramError("solver: t_final must be a finite number greater than t_start (" +
-                       format_number(s.start_time) + "), got " + format_number(s.final_time));
+    fail("t_final", "must be a finite number greater than t_start (" + format_number(s.start_time) +
+                        "), got " + format_number(s.final_time));
   if (s.max_step < 0.0 || !std::isfinite(s.max_step))
-    throw DiagramError("solver: max_step must be >= 0 (0: no limit)");
+    fail("max_step", "must be >= 0 (0: no limit), got " + format_number(s.max_step));
   if (s.initial_step < 0.0 || !std::isfinite(s.initial_step))
-    throw DiagramError("solver: initial_step must be >= 0 (0: automatic)");
-  if (s.max_steps < 1) throw DiagramError("solver: max_steps must be >= 1");
+    fail("initial_step", "must be >= 0 (0: automatic), got " + format_number(s.initial_step));
+  if (s.max_steps < 1) fail("max_steps", "must be >= 1");
   if (s.method == Method::kRk4 && s.linear_solver != LinearSolver::kAutomatic &&
       s.linear_solver != LinearSolver::kNone)
-    throw DiagramError("solver: rk4 is explicit and takes no linear solver");
+    fail("linear_solver", "must be auto or none with rk4, which is explicit");
 }
 
 }  // namespace flotilla

@@ -2,6 +2,8 @@
 // How a diagram is integrated: method, tolerances, horizon and output grid.
 #include <string>
 
+#include "framework/error.hpp"
+
 namespace flotilla {
 
 enum class Method {
@@ -37,7 +39,18 @@ std::string to_string(LinearSolver solver);
 // "auto", "dense", "krylov", "none"); throw DiagramError naming the accepted names.
 Method parse_method(const std::string& name);
 LinearSolver parse_linear_solver(const std::string& name);
-// Throws DiagramError when a value is out of range (non-positive tolerance, ...).
+// A solver setting out of range; key() is its name in files ("rtol", "t_final", ...).
+class SolverSettingError : public DiagramError {
+ public:
+  SolverSettingError(std::string key, const std::string& message)
+      : DiagramError(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// Throws SolverSettingError when a value is out of range (non-positive tolerance, ...).
 void validate(const SolverSettings& settings);
 
 }  // namespace flotilla

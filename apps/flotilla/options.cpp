@@ -1,5 +1,7 @@
 #include "apps/flotilla/options.hpp"
 
+#include <algorithm>
+
 #include "framework/error.hpp"
 
 namespace flotilla::cli {
@@ -33,7 +35,13 @@ LoadOptions DiagramOptions::load_options() const {
   }
   for (const auto& p : parameters) {
     auto [name, value] = split_assignment(p, "--param");
-    if (!o.parameters.emplace(name, parse_command_line_value(value)).second)
+    Json parsed;
+    try {
+      parsed = parse_command_line_value(value);
+    } catch (const DiagramError& e) {
+      throw DiagramError("--param " + name + "=" + value + ": " + e.what());
+    }
+    if (!o.parameters.emplace(name, std::move(parsed)).second)
       throw DiagramError("--param " + name + " given twice");
   }
   return o;
@@ -63,8 +71,11 @@ void SolverOverrides::apply(SolverSettings& s) const {
   if (rk4_step) s.rk4_step = *rk4_step;
   try {
     validate(s);
-  } catch (const DiagramError& e) {
-    throw DiagramError(std::string("command line: ") + e.what());
+  } catch (const SolverSettingError& e) {
+    std::string flag = e.key();
+    std::replace(flag.begin(), flag.end(), '_', '-');
+    throw DiagramError("command line: --" + flag + " (or the file's solver." + e.key() +
+                       "): " + e.what());
   }
 }
 

@@ -61,11 +61,6 @@ TEST(ErrorsBlocks, StateSpaceBRowsMismatch) {
 TEST(ErrorsBlocks, NumberTooLargeForADoubleIsADiagramError) {
   // 1e999 is valid JSON, but no double holds it. nlohmann::json does not parse it as
   // inf: it throws out_of_range (406), which is not a parse_error.
-  GTEST_SKIP() << "BUG: read_json() only catches json::parse_error, so the "
-                  "json::out_of_range thrown for 1e999 escapes load_diagram as a non-flotilla "
-                  "exception, without the file name, line or column; the command line prints "
-                  "\"flotilla: internal error: [json.exception.out_of_range.406] number overflow "
-                  "parsing '1e999'\"";
   const auto path = bad("blocks/number_overflow.json");
   EXPECT_TRUE(Mentions(load_error(path), {path, "line 3", "1e999"}));
 }
@@ -90,9 +85,6 @@ TEST(ErrorsBlocks, ExpressionWithAnUnknownName) {
 }
 
 TEST(ErrorsBlocks, ExpressionWithAnUnknownNameNamesTheJsonPath) {
-  GTEST_SKIP() << "BUG: an unknown name in an expression is reported without the JSON path of "
-                  "the expression: \"<file>: unknown parameter 'foo' (parameters here: k)\" "
-                  "(Scope::resolve rethrows errors that already start with the file name)";
   const auto path = bad("blocks/expression_unknown_name.json");
   EXPECT_TRUE(Mentions(load_error(path), {path, "/blocks/1/params/gain", "'foo'"}));
 }

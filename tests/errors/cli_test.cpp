@@ -64,9 +64,6 @@ TEST_F(CliExitCodes, ParamExpressionWithAnUnknownName) {
 }
 
 TEST_F(CliExitCodes, ParamNumberTooLargeForADouble) {
-  GTEST_SKIP() << "BUG: --param k=1e999 prints \"flotilla: internal error: "
-                  "[json.exception.out_of_range.406] number overflow parsing '1e999'\" (exit code "
-                  "2, but not a flotilla error naming the parameter)";
   EXPECT_TRUE(FlotillaError(run(diagram_, {"--param", "k=1e999"}), {"k", "1e999"}));
 }
 
@@ -183,35 +180,28 @@ class CliNoCrash : public ::testing::Test {
 };
 
 TEST_F(CliNoCrash, ModeratelyDeepInputIsHandled) {
-  // Depth 1000 is handled everywhere; the tests below go beyond what the stack holds.
+  // Nesting within the limits (200 levels of JSON, 100 of an expression) is handled;
+  // deeper input is refused with a clear error, below.
   EXPECT_TRUE(
-      Exited2(check("arrays.json", constant("c", repeat("[", 1000) + "1" + repeat("]", 1000)))));
-  const CommandResult r = check("parentheses.json", constant("c", "\"=" + repeat("(", 1000) + "1" +
-                                                                      repeat(")", 1000) + "\""));
+      Exited2(check("arrays.json", constant("c", repeat("[", 150) + "1" + repeat("]", 150)))));
+  const CommandResult r = check("parentheses.json", constant("c", "\"=" + repeat("(", 90) + "1" +
+                                                                      repeat(")", 90) + "\""));
   ASSERT_TRUE(r.exited) << r.describe();
   EXPECT_EQ(r.exit_code, 0) << r.describe();
 }
 
 TEST_F(CliNoCrash, DeeplyNestedArrayInAParameter) {
-  GTEST_SKIP() << "BUG: Scope::resolve recurses once per nesting level: a parameter value "
-                  "nested 20000 arrays deep (a 40 kB file) overflows the stack (SIGSEGV)";
   EXPECT_TRUE(
       Exited2(check("arrays.json", constant("c", repeat("[", 20000) + "1" + repeat("]", 20000)))));
 }
 
 TEST_F(CliNoCrash, DeeplyNestedExpression) {
-  GTEST_SKIP() << "BUG: the expression parser recurses per parenthesis and per unary sign: "
-                  "\"=((...(1)...))\" with 20000 parentheses, or 200000 '-' signs, overflows the "
-                  "stack (SIGSEGV)";
   EXPECT_TRUE(Exited2(check("parentheses.json", constant("c", "\"=" + repeat("(", 20000) + "1" +
                                                                   repeat(")", 20000) + "\""))));
   EXPECT_TRUE(Exited2(check("minus.json", constant("c", "\"=" + repeat("-", 200000) + "1\""))));
 }
 
 TEST_F(CliNoCrash, VeryLongNames) {
-  GTEST_SKIP() << "BUG: block and parameter names are checked with std::regex_match, whose "
-                  "libstdc++ executor recurses per character: a name of 80000 characters "
-                  "overflows the stack (SIGSEGV)";
   EXPECT_TRUE(Exited2(check("long_block_name.json", constant(repeat("a", 80000), "1"))));
   EXPECT_TRUE(
       Exited2(check("long_parameter_name.json",
@@ -219,8 +209,6 @@ TEST_F(CliNoCrash, VeryLongNames) {
 }
 
 TEST_F(CliNoCrash, DeeplyNestedJsonAnywhere) {
-  GTEST_SKIP() << "BUG: nlohmann::json's parser overflows the stack on 200000 nested arrays "
-                  "(here in a \"comment\"): the loader sets no depth limit (SIGSEGV)";
   EXPECT_TRUE(Exited2(check("comment.json", "{\"comment\": " + repeat("[", 200000) +
                                                 repeat("]", 200000) + ", \"blocks\": []}")));
 }

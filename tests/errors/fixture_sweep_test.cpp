@@ -15,14 +15,7 @@ struct KnownBug {
   bool names_file = true;
 };
 const std::map<std::string, KnownBug>& known_bugs() {
-  static const std::map<std::string, KnownBug> bugs = {
-      // ErrorsBlocks.NumberTooLargeForADoubleIsADiagramError
-      {"blocks/number_overflow.json", {false, false}},
-      // ErrorsSubsystems.BadValueBoundByAnInstanceNamesTheInstance
-      {"subsystems/instance_parameter_bad_value.json", {true, false}},
-      // ErrorsSubsystems.UnknownVariantChoiceBoundByAnInstanceNamesTheBinding
-      {"subsystems/instance_variant_unknown_choice.json", {true, false}},
-  };
+  static const std::map<std::string, KnownBug> bugs = {};
   return bugs;
 }
 

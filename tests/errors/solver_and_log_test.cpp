@@ -10,9 +10,6 @@ TEST(ErrorsSolver, NegativeRtol) {
 }
 
 TEST(ErrorsSolver, SolverErrorsNameTheKeyAndTheValueAsWritten) {
-  GTEST_SKIP() << "BUG: validate() formats values with std::to_string, so rtol = -1e-9 is "
-                  "reported as \"<file>: /solver: solver: rtol must be a positive number, got "
-                  "-0.000000\" (and -1e-6 as -0.000001); the path is /solver, not /solver/rtol";
   const auto path = bad("solver/rtol_tiny_negative.json");
   const std::string message = load_error(path);
   EXPECT_TRUE(Mentions(message, {path, ": /solver/rtol", "positive"}));

@@ -23,9 +23,6 @@ TEST(ErrorsSubsystems, SubsystemIncludingItself) {
 }
 
 TEST(ErrorsSubsystems, SubsystemIncludingItselfNamesTheInstance) {
-  GTEST_SKIP() << "BUG: an include cycle is reported as \"<file>: the subsystem includes itself "
-                  "(through <files>)\", without the JSON path or the name of the instance that "
-                  "closes the cycle (here /blocks/0, \"me\")";
   const auto path = bad("subsystems/includes_itself.json");
   EXPECT_TRUE(Mentions(load_error(path), {path, "/blocks/0", "me"}));
 }
@@ -61,10 +58,6 @@ TEST(ErrorsSubsystems, BadValueBoundByAnInstanceNamesTheSubsystemParameter) {
 }
 
 TEST(ErrorsSubsystems, BadValueBoundByAnInstanceNamesTheInstance) {
-  GTEST_SKIP() << "BUG: k = \"large\" bound by instance amp2 is reported only inside the "
-                  "subsystem file (\"<parts/gain_through.json>: /blocks/1/params/gain: expected "
-                  "a matrix ..., got \\\"large\\\"\"), without the including file, the "
-                  "instance (amp2, whose sibling amp1 is fine) or its /blocks/2/params/k";
   const auto path = bad("subsystems/instance_parameter_bad_value.json");
   EXPECT_TRUE(Mentions(load_error(path), {path, "amp2"}));
 }
@@ -76,10 +69,6 @@ TEST(ErrorsSubsystems, UnknownVariantChoiceBoundByAnInstance) {
 }
 
 TEST(ErrorsSubsystems, UnknownVariantChoiceBoundByAnInstanceNamesTheBinding) {
-  GTEST_SKIP() << "BUG: a bad \"variants\" binding of an instance is reported as "
-                  "\"<parts/with_variant.json>: /variants/source: the instance binding of 'src/': "
-                  "no choice 'three' ...\", without the including file or the binding's path "
-                  "/blocks/0/variants/source (and with a stray '/' after the instance name)";
   const auto path = bad("subsystems/instance_variant_unknown_choice.json");
   EXPECT_TRUE(Mentions(load_error(path), {path, "/blocks/0/variants/source", "'three'"}));
 }

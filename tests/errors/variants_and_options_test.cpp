@@ -64,10 +64,6 @@ TEST(ErrorsOptions, ParameterOfTheWrongType) {
 }
 
 TEST(ErrorsOptions, CommandLineNumberTooLargeForADouble) {
-  GTEST_SKIP() << "BUG: parse_command_line_value(\"1e999\") lets nlohmann's out_of_range (406) "
-                  "escape (it catches only parse_error), so --param k=1e999 ends in "
-                  "\"flotilla: internal error: [json.exception.out_of_range.406] number overflow "
-                  "parsing '1e999'\"";
   try {
     const Json value = parse_command_line_value("1e999");
     LoadOptions options;
