@@ -25,11 +25,14 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
   s.apply(settings);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
-  flotilla::cli::ProgressBar bar(settings.start_time, settings.final_time);
-  flotilla::RunOptions options;
-  options.progress = [&](double t) { bar.update(t); };
-  options.interrupt = &g_interrupted;
-  const flotilla::RunResult result = flotilla::run_to_directory(diagram, settings, out_dir, options);
+  flotilla::RunResult result;
+  {
+    flotilla::cli::ProgressBar bar(settings.start_time, settings.final_time);  // ends its line
+    flotilla::RunOptions options;
+    options.progress = [&](double t) { bar.update(t); };
+    options.interrupt = &g_interrupted;
+    result = flotilla::run_to_directory(diagram, settings, out_dir, options);
+  }
   const auto& st = result.stats;
   std::cout.precision(10);
   std::cout << "flotilla: " << to_string(result.status) << " at t = " << result.end_time << ": "

@@ -15,7 +15,7 @@ TEST(GenericBlockCatalog, EveryTypeIsRegisteredAndDocumented) {
   for (const char* name :
        {"Constant", "Step", "Sine", "Clock", "BandLimitedWhiteNoise", "Gain", "Sum", "Product",
         "Mux", "Demux", "Selector", "Saturation", "Integrator", "StateSpace", "FirstOrderFilter",
-        "Quadrature", "ZeroOrderHold", "UnitDelay", "DiscreteStateSpace"}) {
+        "Quadrature", "ZeroOrderHold", "UnitDelay", "DiscreteStateSpace", "Norm"}) {
     SCOPED_TRACE(name);
     const BlockType* type = Registry::global().find(name);
     ASSERT_NE(type, nullptr);
