@@ -10,7 +10,9 @@
 #include "framework/diagram_builder.hpp"
 #include "framework/error.hpp"
 #include "framework/expression.hpp"
+#include "framework/figures.hpp"
 #include "framework/registry.hpp"
+#include "framework/simulator.hpp"
 
 namespace flotilla {
 
@@ -163,6 +165,7 @@ class Scope {
       return out;
     }
     if (value.is_object()) {
+      if (value.contains("$include")) return include(value, path);
       Json out = Json::object();
       for (const auto& [k, v] : value.items()) out[k] = resolve(v, path + "/" + k);
       return out;
@@ -170,6 +173,21 @@ class Scope {
     if (value.is_number_float() && !std::isfinite(value.get<double>()))
       throw DiagramError(file_ + ": " + path + ": expected a finite number");
     return value;
+  }
+
+  // {"$include": "path"}: the JSON document at path (relative to this file), e.g. a
+  // vessel model file; it is taken as data (no expressions are evaluated inside).
+  Json include(const Json& value, const std::string& path) {
+    const Json& target = value["$include"];
+    if (value.size() != 1 || !target.is_string())
+      throw DiagramError(file_ + ": " + path +
+                         ": expected {\"$include\": \"file.json\"} and nothing else");
+    const fs::path included = fs::path(file_).parent_path() / target.get<std::string>();
+    try {
+      return read_json(included.lexically_normal().string());
+    } catch (const DiagramError& e) {
+      throw DiagramError(file_ + ": " + path + "/$include: " + e.what());
+    }
   }
 
   std::vector<std::string> names() const {
@@ -200,7 +218,7 @@ class Loader {
     Json root = read_json(path);
     check_object(root, path, "", "a diagram object with \"blocks\"",
                  {"$schema", "name", "description", "parameters", "blocks", "connections",
-                  "variants", "log", "solver", "comment"});
+                  "variants", "log", "solver", "metrics", "figures", "comment"});
     for (const auto& [name, value] : options_.parameters)
       if (!root.contains("parameters") || !root["parameters"].is_object() ||
           !root["parameters"].contains(name))
@@ -220,6 +238,13 @@ class Loader {
     if (root.contains("description")) out.description = string_at(root, "description", path, "");
     for (const auto& n : scope.names()) out.parameters[n] = scope.get(n);
     out.solver = parse_solver(root, path, scope);
+    if (root.contains("metrics")) {
+      out.metrics = parse_metrics(scope.resolve(root["metrics"], "/metrics"), path + ": /metrics");
+    }
+    if (root.contains("figures")) {
+      out.figures = scope.resolve(root["figures"], "/figures");
+      validate_figures(out.figures, path + ": /figures");
+    }
     out.system = std::move(builder_).build();
     out.variants = variants_;
     // Log references are checked now, so that a bad one is a load error.
@@ -229,6 +254,16 @@ class Loader {
       } catch (const DiagramError& e) {
         throw DiagramError(path + ": /log/" + column + ": " + e.what());
       }
+    }
+    // Metrics read logged columns: each must be one.
+    if (!out.metrics.empty()) {
+      std::set<std::string> logged{"time"};
+      for (const auto& c : resolve_log(out.system, out.log)) logged.insert(c.name);
+      for (const auto& m : out.metrics)
+        for (const auto& column : metric_columns({m}))
+          if (!logged.count(column))
+            throw DiagramError(path + ": /metrics/" + m.name + ": column '" + column +
+                               "' is not logged (add it to \"log\")");
     }
     return out;
   }
@@ -462,7 +497,7 @@ class Loader {
       }
       check_object(sub_root, local.file, "", "a diagram object with \"blocks\"",
                    {"$schema", "name", "description", "parameters", "blocks", "connections",
-                    "variants", "log", "solver", "comment"});
+                    "variants", "log", "solver", "metrics", "figures", "comment"});
       std::map<std::string, Json> bound;
       for (const auto& [k, value] : params.items()) {
         const auto declared = parameter_names(sub_root);

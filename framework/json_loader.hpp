@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "framework/metrics.hpp"
 #include "framework/params.hpp"
 #include "framework/solver_settings.hpp"
 #include "framework/system.hpp"
@@ -41,6 +42,8 @@ struct LoadedDiagram {
   std::vector<std::pair<std::string, std::string>> log;  // column -> flattened signal reference
   std::vector<VariantInfo> variants;                     // every active variant, in file order
   Json parameters = Json::object();                      // the top-level parameters, evaluated
+  std::vector<MetricSpec> metrics;                       // what a run reports (metrics.json)
+  Json figures = Json::object();                         // figures of comparisons, by variant
 };
 
 LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options = {});

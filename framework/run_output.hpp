@@ -12,8 +12,9 @@ namespace flotilla {
 Json run_report(const LoadedDiagram& diagram, const SolverSettings& settings,
                 const RunResult& result);
 
-// Runs and writes DIR/signals.csv and DIR/run.json (creating DIR). A failed or
-// interrupted run still writes both: the rows logged until then, and why it stopped.
+// Runs and writes DIR/signals.csv and DIR/run.json (creating DIR), and DIR/metrics.json
+// when the diagram defines metrics and the run completed. A failed or interrupted run
+// still writes the first two: the rows logged until then, and why it stopped.
 RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& settings,
                            const std::string& directory, const RunOptions& options = {});
 

@@ -4,9 +4,11 @@
 #include <csignal>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 #include "apps/flotilla/options.hpp"
 #include "apps/flotilla/progress.hpp"
+#include "framework/comparison.hpp"
 #include "framework/describe.hpp"
 #include "framework/error.hpp"
 #include "framework/registry.hpp"
@@ -42,6 +44,71 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
             << "flotilla: wrote " << out_dir << "/signals.csv and " << out_dir << "/run.json\n";
   if (result.status != flotilla::RunResult::Status::kCompleted) {
     std::cerr << "flotilla: error: " << d.diagram << ": " << result.message << "\n";
+    return 2;
+  }
+  return 0;
+}
+
+int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOverrides& s,
+                    const std::string& out_dir, bool figures) {
+  flotilla::ComparisonRequest request;
+  request.diagram = d.diagram;
+  request.directory = out_dir;
+  request.figures = figures;
+  // The one --variant with a list of choices is compared; the others are fixed.
+  flotilla::cli::DiagramOptions fixed = d;
+  fixed.variants.clear();
+  for (const auto& v : d.variants) {
+    const auto eq = v.find('=');
+    if (eq != std::string::npos && v.find(',', eq) != std::string::npos) {
+      if (!request.variant.empty())
+        throw flotilla::DiagramError("compare: only one --variant may list several choices (got " +
+                                     request.variant + " and " + v.substr(0, eq) + ")");
+      request.variant = v.substr(0, eq);
+      std::string list = v.substr(eq + 1);
+      for (std::size_t start = 0;;) {
+        const auto comma = list.find(',', start);
+        const std::string choice = list.substr(start, comma - start);
+        if (choice.empty())
+          throw flotilla::DiagramError("compare: --variant " + v + ": an empty choice");
+        request.choices.push_back(choice);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+      }
+    } else {
+      fixed.variants.push_back(v);
+    }
+  }
+  if (request.variant.empty())
+    throw flotilla::DiagramError(
+        "compare: name the variant to compare and its choices, e.g. --variant adaptation=pndsc,ndsc");
+  request.fixed = fixed.load_options();
+  request.adjust_solver = [&](flotilla::SolverSettings& settings) { s.apply(settings); };
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  std::vector<std::unique_ptr<flotilla::cli::ProgressBar>> bars;
+  request.run_options = [&](const std::string& choice, const flotilla::SolverSettings& settings) {
+    std::cout << "flotilla: running " << request.variant << " = " << choice << "\n" << std::flush;
+    bars.clear();  // ends the previous bar's line
+    bars.push_back(std::make_unique<flotilla::cli::ProgressBar>(settings.start_time, settings.final_time));
+    flotilla::RunOptions options;
+    auto* bar = bars.back().get();
+    options.progress = [bar](double t) { bar->update(t); };
+    options.interrupt = &g_interrupted;
+    return options;
+  };
+  const flotilla::ComparisonResult result = flotilla::run_comparison(request);
+  bars.clear();
+  for (const auto& [choice, run] : result.runs)
+    std::cout << "flotilla: " << choice << ": " << to_string(run.status) << ", " << run.stats.steps
+              << " steps, " << run.stats.wall_seconds << " s\n";
+  std::cout << "flotilla: wrote " << result.table_path << "\n";
+  for (const auto& p : result.figure_paths) std::cout << "flotilla: wrote " << p << "\n";
+  if (!result.all_completed) {
+    for (const auto& [choice, run] : result.runs)
+      if (run.status != flotilla::RunResult::Status::kCompleted)
+        std::cerr << "flotilla: error: " << d.diagram << ": " << request.variant << " = " << choice
+                  << ": " << run.message << "\n";
     return 2;
   }
   return 0;
@@ -87,6 +154,19 @@ int main(int argc, char** argv) {
   run_solver.add_to(*run);
   run->add_option("--out", out_dir, "output directory")->capture_default_str();
 
+  flotilla::cli::DiagramOptions compare_diagram;
+  flotilla::cli::SolverOverrides compare_solver;
+  std::string compare_dir = "out/compare";
+  bool no_figures = false;
+  auto* compare = app.add_subcommand(
+      "compare",
+      "run a diagram once per choice of a variant (--variant name=a,b) and compare: "
+      "DIR/<choice>/, DIR/comparison.md, DIR/figures/");
+  compare_diagram.add_to(*compare);
+  compare_solver.add_to(*compare);
+  compare->add_option("--out", compare_dir, "output directory")->capture_default_str();
+  compare->add_flag("--no-figures", no_figures, "skip the figures (gnuplot)");
+
   flotilla::cli::DiagramOptions check_diagram;
   auto* check = app.add_subcommand(
       "check", "build a diagram without running it; print blocks, states, sample times, order");
@@ -111,6 +191,7 @@ int main(int argc, char** argv) {
 
   try {
     if (*run) return run_command(run_diagram, run_solver, out_dir);
+    if (*compare) return compare_command(compare_diagram, compare_solver, compare_dir, !no_figures);
     if (*check) {
       const auto diagram = flotilla::load_diagram(check_diagram.diagram, check_diagram.load_options());
       std::cout << flotilla::describe(diagram);
