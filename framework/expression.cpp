@@ -21,10 +21,27 @@ class Parser {
     // A lone name returns the parameter's value whatever its type.
     const std::size_t start = pos_;
     if (pos_ < text_.size() && is_name_start(text_[pos_])) {
-      const std::string name = read_name();
+      // Is the whole expression one name (with .fields)? Then its value may be any JSON.
+      read_name();
+      while (pos_ < text_.size() && text_[pos_] == '.') {
+        ++pos_;
+        read_name();
+      }
       skip();
-      if (pos_ == text_.size() && name != "pi" && name != "e") return lookup_(name);
+      const bool whole = pos_ == text_.size();
       pos_ = start;
+      if (whole) {
+        std::string name = read_name();
+        if (name != "pi" && name != "e") {
+          Json value = lookup_(name);
+          while (pos_ < text_.size() && text_[pos_] == '.') {
+            ++pos_;
+            value = member(value, name, read_name());
+          }
+          return value;
+        }
+        pos_ = start;
+      }
     }
     const double value = expression();
     skip();
@@ -50,6 +67,16 @@ class Parser {
     }
     return false;
   }
+  // value.field, for a parameter that is an object (such as an included model file).
+  Json member(const Json& value, std::string& path, const std::string& field) {
+    if (field.empty()) fail("expected a field name after '.'");
+    if (!value.is_object() || !value.contains(field))
+      fail("'" + path + "' has no field '" + field + "'" +
+           (value.is_object() ? "" : " (it is not an object)"));
+    path += "." + field;
+    return value.at(field);
+  }
+
   std::string read_name() {
     const std::size_t start = pos_;
     while (pos_ < text_.size() && is_name_char(text_[pos_])) ++pos_;
@@ -104,11 +131,15 @@ class Parser {
     const char c = text_[pos_];
     if (std::isdigit(static_cast<unsigned char>(c)) || c == '.') return number();
     if (is_name_start(c)) {
-      const std::string name = read_name();
+      std::string name = read_name();
       if (eat('(')) return call(name);
       if (name == "pi") return std::numbers::pi;
       if (name == "e") return std::numbers::e;
       Json value = lookup_(name);
+      while (pos_ < text_.size() && text_[pos_] == '.') {
+        ++pos_;
+        value = member(value, name, read_name());
+      }
       while (eat('[')) {
         const double index = expression();
         if (!eat(']')) fail("expected ']'");

@@ -4,7 +4,8 @@
 // matrix parameter). Arithmetic is on numbers: + - * / ^ (right-associative),
 // unary minus, parentheses, the constants pi and e, and the functions sin cos tan
 // asin acos atan atan2 sinh cosh tanh exp log log10 sqrt abs floor ceil pow min max.
-// Names are parameters, resolved through a callback.
+// Names are parameters, resolved through a callback; "model.M" reads the field M of an
+// object parameter (an included file), e.g. "=model.M" or "=model.M[0][0]".
 #include <functional>
 #include <string>
 
