@@ -64,6 +64,11 @@ class Simulator final : private OdeSystem {
   RunResult run(const std::vector<LogColumn>& columns, SignalSink& sink,
                 const RunOptions& options = {});
 
+  // The right-hand side exactly as the integrator calls it: outputs of the continuous
+  // blocks at (t, x), then xdot; returns 1 if xdot is not finite. For tests and
+  // benchmarks (discrete outputs hold what the last run or initialisation left).
+  int evaluate_rhs(double t, const double* x, double* xdot) { return rhs(t, x, xdot); }
+
   const SolverSettings& settings() const { return settings_; }
   // The values after the run (or the failure): for tests.
   const std::vector<double>& signals() const { return signals_; }

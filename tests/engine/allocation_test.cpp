@@ -1,9 +1,10 @@
-// The right-hand-side path allocates nothing: a run ten times longer (ten times
-// the steps and right-hand sides) makes exactly as many heap allocations.
+// The right-hand-side path allocates nothing, counted at malloc (so Eigen
+// temporaries are seen too), for every diagram of the repository.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <cstdlib>
+#include <algorithm>
 #include <new>
 
 #include "framework/json_loader.hpp"
@@ -14,19 +15,35 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
-// Counting replacements of the global allocation functions (for this test binary).
-// GCC cannot see that these new/delete replacements pair malloc with free.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-void* operator new(std::size_t size) {
+// Counting interposition of glibc's allocator for this test binary: operator new and
+// Eigen's aligned allocation both end in malloc (or calloc, realloc, posix_memalign).
+// Sanitizer builds bring their own allocator; there the count stays 0 and the test skips.
+#if !defined(__SANITIZE_ADDRESS__) && defined(__GLIBC__)
+#define FLOTILLA_COUNT_ALLOCATIONS 1
+extern "C" {
+void* __libc_malloc(std::size_t);
+void* __libc_calloc(std::size_t, std::size_t);
+void* __libc_realloc(void*, std::size_t);
+void* __libc_memalign(std::size_t, std::size_t);
+void* malloc(std::size_t size) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
+  return __libc_malloc(size);
 }
-void* operator new[](std::size_t size) { return operator new(size); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+void* calloc(std::size_t n, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(p, size);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  *out = __libc_memalign(alignment, size);
+  return *out == nullptr ? 12 /* ENOMEM */ : 0;
+}
+}
+#endif
 
 namespace flotilla {
 namespace {
@@ -38,39 +55,45 @@ class NullSink final : public SignalSink {
   void row(double, std::span<const double>) override {}
 };
 
-struct Counted {
-  long allocations;
-  long rhs;
-};
+class NoAllocation : public ::testing::TestWithParam<std::string> {};
 
-Counted count_run(const LoadedDiagram& d, double final_time) {
+// A short run sets every state and held output; then 1000 right-hand sides at the
+// state it ended in, and at perturbed states, allocate nothing. (CVODE itself allocates
+// a vector header per difference-quotient Jacobian, outside the right-hand side.)
+TEST_P(NoAllocation, RightHandSideAllocatesNothing) {
+#ifndef FLOTILLA_COUNT_ALLOCATIONS
+  GTEST_SKIP() << "allocations are not counted in this build (sanitizer or non-glibc)";
+#endif
+  const LoadedDiagram d = load_diagram(test::source_dir() + "/diagrams/" + GetParam() + ".json");
   SolverSettings s = d.solver;
-  s.final_time = final_time;
+  s.final_time = s.start_time + std::min(1.0, s.final_time - s.start_time);
   const auto columns = resolve_log(d.system, d.log);
   Simulator sim(d.system, s);
   NullSink sink;
+  const long before_run = g_allocations.load();
+  ASSERT_EQ(sim.run(columns, sink).status, RunResult::Status::kCompleted);
+  ASSERT_GT(g_allocations.load(), before_run);  // the counter sees the run's own set-up
+
+  std::vector<double> x = sim.state();
+  std::vector<double> xdot(x.size());
   const long before = g_allocations.load();
-  const RunResult r = sim.run(columns, sink);
-  const long after = g_allocations.load();
-  EXPECT_EQ(r.status, RunResult::Status::kCompleted) << r.message;
-  return {after - before, r.stats.rhs_evaluations};
-}
-
-class NoAllocation : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(NoAllocation, PerStepWorkAllocatesNothing) {
-  const LoadedDiagram d =
-      load_diagram(test::source_dir() + "/diagrams/examples/" + GetParam() + ".json");
-  const Counted short_run = count_run(d, d.solver.final_time / 10.0);
-  const Counted long_run = count_run(d, d.solver.final_time);
-  ASSERT_GT(long_run.rhs, 5 * short_run.rhs);
-  EXPECT_EQ(long_run.allocations, short_run.allocations)
-      << "rhs " << short_run.rhs << " -> " << long_run.rhs;
+  for (int k = 0; k < 1000; ++k) {
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = sim.state()[i] * (1.0 + 1e-6 * (k % 7));
+    ASSERT_EQ(sim.evaluate_rhs(s.final_time + 1e-3 * k, x.data(), xdot.data()), 0);
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, NoAllocation,
-                         ::testing::Values("mass_spring_damper", "sampled_data_loop",
-                                           "van_der_pol_stiff"));
+                         ::testing::Values("examples/mass_spring_damper",
+                                           "examples/sampled_data_loop",
+                                           "examples/van_der_pol_stiff", "paper/formation"),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (char& c : n)
+                             if (c == '/') c = '_';
+                           return n;
+                         });
 
 }  // namespace
 }  // namespace flotilla
