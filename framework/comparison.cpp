@@ -104,7 +104,8 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
     SolverSettings settings = d.solver;
     if (request.adjust_solver) request.adjust_solver(settings);
     const std::string dir = (fs::path(request.directory) / choice).string();
-    const RunOptions options = request.run_options ? request.run_options(choice, settings) : RunOptions{};
+    const RunOptions options =
+        request.run_options ? request.run_options(choice, settings) : RunOptions{};
     const RunResult run = run_to_directory(d, settings, dir, options);
     result.runs[choice] = run;
     logs[choice] = (fs::path(dir) / "signals.csv").string();
@@ -132,7 +133,8 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
   for (const auto& [k, v] : request.fixed.parameters) md << ", " << k << " = " << v.dump();
   md << ". Each run is in `<choice>/`: `signals.csv`, `run.json`, `metrics.json`.\n\n";
   if (!diagrams[0].metrics.empty()) {
-    md << "## Metrics\n\n" << comparison_table(diagrams[0].metrics, request.choices, result.metrics);
+    md << "## Metrics\n\n"
+       << comparison_table(diagrams[0].metrics, request.choices, result.metrics);
     bool described = false;
     for (const auto& m : diagrams[0].metrics)
       if (!m.description.empty()) {
@@ -143,7 +145,8 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
   }
   md << "\n## Runs\n\n" << stats.str();
   if (request.figures && result.all_completed && diagrams[0].figures.contains(request.variant)) {
-    result.figure_paths = draw_figures(diagrams[0].figures[request.variant], request.directory, logs);
+    result.figure_paths =
+        draw_figures(diagrams[0].figures[request.variant], request.directory, logs);
     md << "\n## Figures\n\n";
     for (const auto& p : result.figure_paths)
       md << "- `" << fs::relative(p, request.directory).string() << "`\n";

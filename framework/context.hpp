@@ -51,9 +51,7 @@ class Context {
   double input_scalar(int i) const { return inputs_[i].data[0]; }
   VectorMap output(int i) const { return {outputs_[i].data, outputs_[i].size}; }
 
-  ConstVectorMap state() const {
-    return {shared_->continuous_state + state_offset_, state_size_};
-  }
+  ConstVectorMap state() const { return {shared_->continuous_state + state_offset_, state_size_}; }
   ConstVectorMap discrete_state() const {
     return {shared_->discrete_state + discrete_offset_, discrete_size_};
   }

@@ -12,11 +12,14 @@ void append_number(std::string& out, double x) {
   out.append(buffer, end);
 }
 
-CsvSink::CsvSink(const std::string& path) : out_(path, std::ios::binary | std::ios::trunc), path_(path) {
+CsvSink::CsvSink(const std::string& path)
+    : out_(path, std::ios::binary | std::ios::trunc), path_(path) {
   if (!out_) throw Error("cannot write '" + path + "'");
 }
 
-CsvSink::~CsvSink() { out_.flush(); }
+CsvSink::~CsvSink() {
+  out_.flush();
+}
 
 void CsvSink::begin(const std::vector<std::string>& columns) {
   line_ = "time";

@@ -8,8 +8,8 @@
 #include <sunnonlinsol/sunnonlinsol_fixedpoint.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <sstream>
 
 #include "framework/error.hpp"
@@ -70,8 +70,8 @@ void CvodeIntegrator::record_error(const char* function, const char* message) {
 
 void CvodeIntegrator::check(int flag, const char* call) const {
   if (flag < 0)
-    throw Error(std::string("cvode: ") + call + " failed (" + flag_name(flag) +
-                ")" + (last_error_.empty() ? "" : ": " + last_error_));
+    throw Error(std::string("cvode: ") + call + " failed (" + flag_name(flag) + ")" +
+                (last_error_.empty() ? "" : ": " + last_error_));
 }
 
 void CvodeIntegrator::reset(double t, std::span<const double> x) {
@@ -82,7 +82,8 @@ void CvodeIntegrator::reset(double t, std::span<const double> x) {
     check(CVodeSStolerances(memory_, settings_.relative_tolerance, settings_.absolute_tolerance),
           "CVodeSStolerances");
     check(CVodeSetMaxNumSteps(memory_, settings_.max_steps), "CVodeSetMaxNumSteps");
-    if (settings_.max_step > 0.0) check(CVodeSetMaxStep(memory_, settings_.max_step), "CVodeSetMaxStep");
+    if (settings_.max_step > 0.0)
+      check(CVodeSetMaxStep(memory_, settings_.max_step), "CVodeSetMaxStep");
     if (newton_) {
       if (krylov_) {
         linear_solver_ = SUNLinSol_SPGMR(y_, SUN_PREC_NONE, 0, context_);

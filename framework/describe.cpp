@@ -44,12 +44,12 @@ std::string describe(const LoadedDiagram& d) {
   out << "\nblocks:\n";
   for (const auto& sb : sys.blocks()) {
     const Block& b = *sb.block;
-    out << "  " << sb.name << " : " << (sb.type.empty() ? "(C++)" : sb.type)
-        << "   states " << b.continuous_state_size() << "/" << b.discrete_state_size()
-        << "   sample " << sample_time_text(b) << "\n";
+    out << "  " << sb.name << " : " << (sb.type.empty() ? "(C++)" : sb.type) << "   states "
+        << b.continuous_state_size() << "/" << b.discrete_state_size() << "   sample "
+        << sample_time_text(b) << "\n";
     for (std::size_t i = 0; i < b.input_ports().size(); ++i)
-      out << "      in  " << b.input_ports()[i].name << "[" << b.input_ports()[i].width
-          << "] <- " << sb.input_sources[i] << "\n";
+      out << "      in  " << b.input_ports()[i].name << "[" << b.input_ports()[i].width << "] <- "
+          << sb.input_sources[i] << "\n";
     for (const auto& p : b.output_ports())
       out << "      out " << p.name << "[" << p.width << "]"
           << (p.direct_feedthrough() ? " (direct feedthrough)" : "") << "\n";
@@ -81,7 +81,8 @@ std::string to_dot(const LoadedDiagram& d) {
   for (std::size_t i = 0; i < sys.blocks().size(); ++i) {
     const std::string& name = sys.blocks()[i].name;
     const auto slash = name.rfind('/');
-    by_prefix[slash == std::string::npos ? "" : name.substr(0, slash)].push_back(static_cast<int>(i));
+    by_prefix[slash == std::string::npos ? "" : name.substr(0, slash)].push_back(
+        static_cast<int>(i));
   }
   auto node = [&](int i, const std::string& indent) {
     const auto& sb = sys.blocks()[i];
@@ -109,7 +110,8 @@ std::string to_dot(const LoadedDiagram& d) {
       const auto dot = source.rfind('.');
       const std::string from_block = source.substr(0, dot);
       std::string label = source.substr(dot + 1) + " -> " + b.input_ports()[i].name;
-      if (b.input_ports()[i].width > 1) label += " [" + std::to_string(b.input_ports()[i].width) + "]";
+      if (b.input_ports()[i].width > 1)
+        label += " [" + std::to_string(b.input_ports()[i].width) + "]";
       out << "  " << dot_id(from_block) << " -> " << dot_id(sb.name) << " [label=" << dot_id(label)
           << "];\n";
     }

@@ -48,12 +48,12 @@ struct PortId {
 Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block,
                            std::string origin, std::string type) {
   if (name.empty() || name.find('.') != std::string::npos)
-    throw DiagramError(with_origin(origin, "block name '" + name +
-                                               "' must be non-empty and contain no '.'"));
+    throw DiagramError(
+        with_origin(origin, "block name '" + name + "' must be non-empty and contain no '.'"));
   for (const auto& e : entries_)
     if (e.name == name)
-      throw DiagramError(with_origin(origin, "duplicate block name '" + name +
-                                                 "' (first declared at " + e.origin + ")"));
+      throw DiagramError(with_origin(
+          origin, "duplicate block name '" + name + "' (first declared at " + e.origin + ")"));
   entries_.push_back({name, std::move(origin), std::move(block), std::move(type), false, ""});
   return *entries_.back().block;
 }
@@ -61,8 +61,8 @@ Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block
 void DiagramBuilder::add_port(const std::string& name, int width, std::string description,
                               std::string origin) {
   if (width < 1)
-    throw DiagramError(with_origin(origin, description + ": width must be >= 1, got " +
-                                               std::to_string(width)));
+    throw DiagramError(
+        with_origin(origin, description + ": width must be >= 1, got " + std::to_string(width)));
   add(name, std::make_unique<PortBlock>(width), std::move(origin));
   entries_.back().is_port = true;
   entries_.back().description = std::move(description);
@@ -99,8 +99,8 @@ System DiagramBuilder::build() && {
     const std::string block_name = dot == std::string::npos ? ref : ref.substr(0, dot);
     auto it = index.find(block_name);
     if (it == index.end())
-      throw DiagramError(with_origin(origin, "unknown block '" + block_name + "' in '" + ref +
-                                                 "'"));
+      throw DiagramError(
+          with_origin(origin, "unknown block '" + block_name + "' in '" + ref + "'"));
     const Block& b = *entries_[it->second].block;
     const auto outs = names_of(b.output_ports());
     const auto ins = names_of(b.input_ports());
@@ -109,10 +109,10 @@ System DiagramBuilder::build() && {
     const char* role = output ? "output" : "input";
     if (dot == std::string::npos) {
       if (wanted.size() == 1) return {it->second, 0};
-      throw DiagramError(with_origin(
-          origin, "'" + ref + "' must name one " + role + " port of block '" + block_name +
-                      "' as '" + block_name + ".port' (its " + role +
-                      "s: " + port_list(wanted) + ")"));
+      throw DiagramError(with_origin(origin, "'" + ref + "' must name one " + role +
+                                                 " port of block '" + block_name + "' as '" +
+                                                 block_name + ".port' (its " + role +
+                                                 "s: " + port_list(wanted) + ")"));
     }
     const std::string port = ref.substr(dot + 1);
     for (std::size_t k = 0; k < wanted.size(); ++k)
@@ -122,9 +122,9 @@ System DiagramBuilder::build() && {
           origin, "'" + ref + "' is an " + (output ? "input" : "output") + ", but a connection " +
                       (output ? "starts at an output" : "ends at an input") + " (" + role +
                       "s of '" + block_name + "': " + port_list(wanted) + ")"));
-    throw DiagramError(with_origin(origin, "block '" + block_name + "' has no " + role +
-                                               " port '" + port + "' (its " + role +
-                                               "s: " + port_list(wanted) + ")"));
+    throw DiagramError(with_origin(origin, "block '" + block_name + "' has no " + role + " port '" +
+                                               port + "' (its " + role + "s: " + port_list(wanted) +
+                                               ")"));
   };
 
   // driver[entry][input] = the output port that feeds it.
@@ -140,16 +140,15 @@ System DiagramBuilder::build() && {
     const int w_src = entries_[src.entry].block->output_ports()[src.port].width;
     const int w_dst = entries_[dst.entry].block->input_ports()[dst.port].width;
     if (w_src != w_dst)
-      throw DiagramError(with_origin(c.origin, "width mismatch: " + label(src, true) +
-                                                   " has width " + std::to_string(w_src) +
-                                                   " but " + label(dst, false) + " expects " +
-                                                   std::to_string(w_dst)));
+      throw DiagramError(with_origin(
+          c.origin, "width mismatch: " + label(src, true) + " has width " + std::to_string(w_src) +
+                        " but " + label(dst, false) + " expects " + std::to_string(w_dst)));
     PortId& slot = driver[dst.entry][dst.port];
     if (slot.entry >= 0)
-      throw DiagramError(with_origin(
-          c.origin, "input " + label(dst, false) + " is connected twice: from " +
-                        label(slot, true) + " (" + driver_origin[dst.entry][dst.port] +
-                        ") and from " + label(src, true)));
+      throw DiagramError(
+          with_origin(c.origin, "input " + label(dst, false) + " is connected twice: from " +
+                                    label(slot, true) + " (" + driver_origin[dst.entry][dst.port] +
+                                    ") and from " + label(src, true)));
     slot = src;
     driver_origin[dst.entry][dst.port] = c.origin;
   }
@@ -159,8 +158,8 @@ System DiagramBuilder::build() && {
         const Entry& e = entries_[i];
         if (e.is_port)
           throw DiagramError(with_origin(e.origin, e.description + " is not connected"));
-        throw DiagramError(with_origin(e.origin, "input " + label({i, static_cast<int>(k)}, false) +
-                                                     " is not connected"));
+        throw DiagramError(with_origin(
+            e.origin, "input " + label({i, static_cast<int>(k)}, false) + " is not connected"));
       }
 
   // Scheduling nodes: one per output port for ports and per-port blocks, one per
@@ -320,8 +319,8 @@ System DiagramBuilder::build() && {
   }
   // Signal names: every leaf output, and every subsystem port by its own name.
   for (int i = 0; i < n; ++i) {
-    const Block& b = entries_[i].is_port ? *entries_[i].block
-                                         : *system.blocks_[system_index[i]].block;
+    const Block& b =
+        entries_[i].is_port ? *entries_[i].block : *system.blocks_[system_index[i]].block;
     for (int p = 0; p < static_cast<int>(b.output_ports().size()); ++p) {
       const PortId leaf = leaf_driver({i, p});
       system.signal_names_[entries_[i].name + "." + b.output_ports()[p].name] = {

@@ -54,8 +54,12 @@ class Parser {
     throw DiagramError("in expression '=" + text_ + "' at character " + std::to_string(pos_ + 1) +
                        ": " + what);
   }
-  static bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
-  static bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+  static bool is_name_start(char c) {
+    return std::isalpha(static_cast<unsigned char>(c)) || c == '_';
+  }
+  static bool is_name_char(char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
+  }
   void skip() {
     while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_]))) ++pos_;
   }
@@ -86,17 +90,23 @@ class Parser {
   double expression() {
     double v = term();
     for (;;) {
-      if (eat('+')) v += term();
-      else if (eat('-')) v -= term();
-      else return v;
+      if (eat('+'))
+        v += term();
+      else if (eat('-'))
+        v -= term();
+      else
+        return v;
     }
   }
   double term() {
     double v = unary();
     for (;;) {
-      if (eat('*')) v *= unary();
-      else if (eat('/')) v /= unary();
-      else return v;
+      if (eat('*'))
+        v *= unary();
+      else if (eat('/'))
+        v /= unary();
+      else
+        return v;
     }
   }
   // Recursion is bounded, so that no expression can exhaust the stack.
@@ -174,16 +184,17 @@ class Parser {
     }
     using F1 = double (*)(double);
     static const std::map<std::string, F1> unary_functions = {
-        {"sin", std::sin},   {"cos", std::cos},     {"tan", std::tan},     {"asin", std::asin},
-        {"acos", std::acos}, {"atan", std::atan},   {"sinh", std::sinh},   {"cosh", std::cosh},
-        {"tanh", std::tanh}, {"exp", std::exp},     {"log", std::log},     {"log10", std::log10},
-        {"sqrt", std::sqrt}, {"abs", std::fabs},    {"floor", std::floor}, {"ceil", std::ceil}};
+        {"sin", std::sin},   {"cos", std::cos},   {"tan", std::tan},     {"asin", std::asin},
+        {"acos", std::acos}, {"atan", std::atan}, {"sinh", std::sinh},   {"cosh", std::cosh},
+        {"tanh", std::tanh}, {"exp", std::exp},   {"log", std::log},     {"log10", std::log10},
+        {"sqrt", std::sqrt}, {"abs", std::fabs},  {"floor", std::floor}, {"ceil", std::ceil}};
     if (auto it = unary_functions.find(name); it != unary_functions.end()) {
       if (args.size() != 1) fail(name + " takes 1 argument, got " + std::to_string(args.size()));
       return it->second(args[0]);
     }
     auto two = [&](const char* fn) {
-      if (args.size() != 2) fail(std::string(fn) + " takes 2 arguments, got " + std::to_string(args.size()));
+      if (args.size() != 2)
+        fail(std::string(fn) + " takes 2 arguments, got " + std::to_string(args.size()));
     };
     if (name == "atan2") return two("atan2"), std::atan2(args[0], args[1]);
     if (name == "pow") return two("pow"), std::pow(args[0], args[1]);

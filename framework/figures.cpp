@@ -52,8 +52,7 @@ std::string quoted(const std::string& s) {
 }  // namespace
 
 void validate_figures(const Json& figures, const std::string& where) {
-  if (!figures.is_object())
-    throw DiagramError(where + ": expected an object {variant: [figures]}");
+  if (!figures.is_object()) throw DiagramError(where + ": expected an object {variant: [figures]}");
   for (const auto& [variant, list] : figures.items()) {
     const std::string at = where + "/" + variant;
     if (!list.is_array()) throw DiagramError(at + ": expected an array of figures");
@@ -64,9 +63,12 @@ void validate_figures(const Json& figures, const std::string& where) {
       allow(fig, fat, {"name", "title", "size", "layout", "panels", "description"}, "a figure");
       require_string(fig, "name", fat);
       const std::string name = fig["name"].get<std::string>();
-      if (name.empty() || name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") != std::string::npos)
+      if (name.empty() || name.find_first_not_of(
+                              "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
+                              std::string::npos)
         throw DiagramError(fat + "/name: expected letters, digits, '_' or '-' (it names the file)");
-      if (!names.insert(name).second) throw DiagramError(fat + "/name: duplicate figure '" + name + "'");
+      if (!names.insert(name).second)
+        throw DiagramError(fat + "/name: duplicate figure '" + name + "'");
       for (const char* key : {"size", "layout"})
         if (fig.contains(key)) {
           const Json& v = fig[key];
@@ -80,9 +82,10 @@ void validate_figures(const Json& figures, const std::string& where) {
       for (std::size_t p = 0; p < fig["panels"].size(); ++p) {
         const std::string pat = fat + "/panels/" + std::to_string(p);
         const Json& panel = fig["panels"][p];
-        allow(panel, pat,
-              {"title", "xlabel", "ylabel", "xrange", "yrange", "aspect", "key", "choice", "series"},
-              "a panel");
+        allow(
+            panel, pat,
+            {"title", "xlabel", "ylabel", "xrange", "yrange", "aspect", "key", "choice", "series"},
+            "a panel");
         check_range(panel, "xrange", pat);
         check_range(panel, "yrange", pat);
         if (!panel.contains("series") || !panel["series"].is_array() || panel["series"].empty())
@@ -99,7 +102,8 @@ void validate_figures(const Json& figures, const std::string& where) {
             throw DiagramError(sat + "/offset: expected a number");
           if (series.contains("style")) {
             const Json& st = series["style"];
-            if (!st.is_string() || (st != "lines" && st != "dashed" && st != "dotted" && st != "points"))
+            if (!st.is_string() ||
+                (st != "lines" && st != "dashed" && st != "dotted" && st != "points"))
               throw DiagramError(sat + "/style: expected lines, dashed, dotted or points");
           }
         }
@@ -127,7 +131,8 @@ std::vector<std::string> draw_figures(const Json& figures, const std::string& di
        << "set output " << quoted(png.filename().string()) << "\n"
        << "set datafile separator ','\nset grid\nset key noenhanced\n";
     gp << "set multiplot layout " << rows << "," << cols;
-    if (fig.contains("title")) gp << " title " << quoted(fig["title"].get<std::string>()) << " noenhanced";
+    if (fig.contains("title"))
+      gp << " title " << quoted(fig["title"].get<std::string>()) << " noenhanced";
     gp << "\n";
     for (const auto& panel : fig["panels"]) {
       gp << "reset session\nset datafile separator ','\nset grid\nset key noenhanced\n";
@@ -141,8 +146,10 @@ std::vector<std::string> draw_figures(const Json& figures, const std::string& di
       if (panel.value("aspect", "") == "equal") gp << "set size ratio -1\n";
       if (!panel.contains("yrange")) gp << "set offsets 0, 0, graph 0.05, graph 0.05\n";
       const std::string key = panel.value("key", "");
-      if (key == "off") gp << "unset key\n";
-      else if (!key.empty()) gp << "set key " << key << "\n";
+      if (key == "off")
+        gp << "unset key\n";
+      else if (!key.empty())
+        gp << "set key " << key << "\n";
       gp << "plot ";
       bool first = true;
       for (const auto& s : panel["series"]) {
@@ -164,8 +171,8 @@ std::vector<std::string> draw_figures(const Json& figures, const std::string& di
         gp << quoted(rel) << " using (column(" << quoted(s["x"].get<std::string>()) << ")):(column("
            << quoted(s["y"].get<std::string>()) << ")";
         if (offset != 0.0) gp << " - (" << format_number(offset) << ")";
-        gp << ") with " << (style == "points" ? "points pt 7 ps 0.3" : "lines")
-           << " lw " << format_number(lw);
+        gp << ") with " << (style == "points" ? "points pt 7 ps 0.3" : "lines") << " lw "
+           << format_number(lw);
         if (style == "dashed") gp << " dt 2";
         if (style == "dotted") gp << " dt 3";
         gp << " title " << quoted(s.value("title", choice + ": " + s["y"].get<std::string>()));
@@ -183,8 +190,8 @@ std::vector<std::string> draw_figures(const Json& figures, const std::string& di
     const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + script.filename().string() +
                             "' > '" + log + "' 2>&1";
     if (std::system(cmd.c_str()) != 0 || !fs::exists(png))
-      throw Error("gnuplot failed on '" + script.string() + "' (is gnuplot installed? its output: " +
-                  log + ")");
+      throw Error("gnuplot failed on '" + script.string() +
+                  "' (is gnuplot installed? its output: " + log + ")");
     fs::remove(log);
     written.push_back(png.string());
   }

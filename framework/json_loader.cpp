@@ -1,9 +1,9 @@
 #include "framework/json_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
-#include <cctype>
 #include <set>
 #include <sstream>
 
@@ -54,14 +54,20 @@ int nesting_depth(const std::string& text) {
   bool in_string = false, escaped = false;
   for (char c : text) {
     if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
       continue;
     }
-    if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
-    else if (c == ']' || c == '}') --depth;
+    if (c == '"')
+      in_string = true;
+    else if (c == '[' || c == '{')
+      deepest = std::max(deepest, ++depth);
+    else if (c == ']' || c == '}')
+      --depth;
   }
   return deepest;
 }
@@ -110,8 +116,6 @@ Json read_json(const std::string& path) {
                        std::to_string(column) + ": " + what);
   }
 }
-
-
 
 // The parameters of one diagram file instance: declared defaults, instance bindings,
 // evaluated on demand (expressions may reference other parameters), cycles reported.
@@ -231,8 +235,8 @@ class Loader {
         std::vector<std::string> known;
         for (const auto& v : variants_) known.push_back(v.path + " (" + join(v.choices, "|") + ")");
         throw DiagramError(path + ": --variant " + name + "=" + choice +
-                           ": the diagram has no variant '" + name + "' (its variants: " +
-                           join(known) + ")");
+                           ": the diagram has no variant '" + name +
+                           "' (its variants: " + join(known) + ")");
       }
     if (root.contains("name")) out.name = string_at(root, "name", path, "");
     if (root.contains("description")) out.description = string_at(root, "description", path, "");
@@ -292,7 +296,8 @@ class Loader {
                                const std::string& path) {
     const Json& v = obj.at(key);
     if (!v.is_string())
-      throw DiagramError(file + ": " + path + "/" + key + ": expected a string, got " + type_name(v));
+      throw DiagramError(file + ": " + path + "/" + key + ": expected a string, got " +
+                         type_name(v));
     return v.get<std::string>();
   }
 
@@ -300,17 +305,18 @@ class Loader {
                               const std::string& path) {
     const Json& v = obj.at(key);
     if (!v.is_array())
-      throw DiagramError(file + ": " + path + "/" + key + ": expected an array, got " + type_name(v));
+      throw DiagramError(file + ": " + path + "/" + key + ": expected an array, got " +
+                         type_name(v));
     return v;
   }
 
   enum class Kind { kLeaf, kInport, kOutport, kSubsystem };
   struct LocalBlock {
     Kind kind = Kind::kLeaf;
-    std::string path;                    // JSON path of its declaration
-    std::vector<std::string> inports;    // for subsystems: their ports
+    std::string path;                  // JSON path of its declaration
+    std::vector<std::string> inports;  // for subsystems: their ports
     std::vector<std::string> outports;
-    std::string file;                    // for subsystems
+    std::string file;  // for subsystems
   };
 
   struct Fragment {
@@ -319,14 +325,15 @@ class Loader {
   };
 
   Scope load_file(const std::string& file, const Json& root, const std::string& prefix,
-                  std::map<std::string, Json> bound, const std::map<std::string, std::string>& bound_variants,
-                  LoadedDiagram* top, std::vector<std::string>* inports = nullptr,
+                  std::map<std::string, Json> bound,
+                  const std::map<std::string, std::string>& bound_variants, LoadedDiagram* top,
+                  std::vector<std::string>* inports = nullptr,
                   std::vector<std::string>* outports = nullptr) {
     const fs::path canonical = fs::weakly_canonical(fs::path(file));
     for (const auto& f : stack_)
       if (f == canonical.string())
-        throw DiagramError(file + ": the subsystem includes itself (through " + join(stack_, " -> ") +
-                           ")");
+        throw DiagramError(file + ": the subsystem includes itself (through " +
+                           join(stack_, " -> ") + ")");
     stack_.push_back(canonical.string());
 
     const Json* declared = nullptr;
@@ -392,8 +399,9 @@ class Loader {
             used_variant_overrides_.insert(key);
           }
         if (choice.empty())
-          throw DiagramError(file + ": " + vpath + ": no \"default\" and no choice given (choices: " +
-                             join(choices) + ")");
+          throw DiagramError(file + ": " + vpath +
+                             ": no \"default\" and no choice given (choices: " + join(choices) +
+                             ")");
         if (!spec["choices"].contains(choice))
           throw DiagramError(file + ": " + vpath + ": " + source + ": no choice '" + choice +
                              "' (choices: " + join(choices) + ")");
@@ -418,7 +426,8 @@ class Loader {
       if (!fragment.json->contains("connections")) continue;
       const Json& conns = array_at(*fragment.json, "connections", file, fragment.path);
       for (std::size_t i = 0; i < conns.size(); ++i)
-        connect(file, conns[i], fragment.path + "/connections/" + std::to_string(i), prefix, locals);
+        connect(file, conns[i], fragment.path + "/connections/" + std::to_string(i), prefix,
+                locals);
     }
     if (top != nullptr && root.contains("log")) {
       const Json& log = root["log"];
@@ -430,10 +439,11 @@ class Loader {
           throw DiagramError(file + ": /log/" + column +
                              ": expected a signal reference \"block.port\", got " + type_name(ref));
         if (column.empty() || column.find_first_of(",\"\n\r") != std::string::npos)
-          throw DiagramError(file + ": /log/" + column +
-                             ": a column name must be non-empty, without commas, quotes or line breaks");
-        top->log.emplace_back(column, log_reference(file, ref.get<std::string>(), "/log/" + column,
-                                                    locals));
+          throw DiagramError(
+              file + ": /log/" + column +
+              ": a column name must be non-empty, without commas, quotes or line breaks");
+        top->log.emplace_back(
+            column, log_reference(file, ref.get<std::string>(), "/log/" + column, locals));
       }
     }
     for (const auto& [name, local] : locals) {
@@ -445,7 +455,8 @@ class Loader {
   }
 
   void declare_block(const std::string& file, const Json& spec, const std::string& path,
-                     const std::string& prefix, Scope& scope, std::map<std::string, LocalBlock>& locals) {
+                     const std::string& prefix, Scope& scope,
+                     std::map<std::string, LocalBlock>& locals) {
     check_object(spec, file, path, "a block {\"name\", \"type\", \"params\"}",
                  {"name", "type", "params", "subsystem", "variants", "description", "comment"});
     if (!spec.contains("name")) throw DiagramError(file + ": " + path + ": missing \"name\"");
@@ -460,8 +471,10 @@ class Loader {
     const std::string origin = file + ": " + path;
     const bool is_subsystem = spec.contains("subsystem");
     if (is_subsystem == spec.contains("type"))
-      throw DiagramError(origin + ": a block has either \"type\" (a block type) or \"subsystem\" (a "
-                                  "diagram file), not " + (is_subsystem ? "both" : "neither"));
+      throw DiagramError(origin +
+                         ": a block has either \"type\" (a block type) or \"subsystem\" (a "
+                         "diagram file), not " +
+                         (is_subsystem ? "both" : "neither"));
     Json params = Json::object();
     if (spec.contains("params")) {
       if (!spec["params"].is_object())
@@ -522,8 +535,8 @@ class Loader {
                   &local.inports, &local.outports);
         instance_origins_.pop_back();
       } catch (const DiagramError& e) {
-        throw DiagramError(std::string(e.what()) + "\n  in subsystem instance '" + full +
-                           "' (" + origin + ")");
+        throw DiagramError(std::string(e.what()) + "\n  in subsystem instance '" + full + "' (" +
+                           origin + ")");
       }
       locals.emplace(name, std::move(local));
       return;
@@ -536,20 +549,22 @@ class Loader {
       Params p(params, origin + "/params");
       for (const auto& [k, v] : params.items())
         if (k != "width")
-          throw DiagramError(origin + "/params/" + k + ": unknown parameter '" + k + "' for " + type +
-                             " (it takes: width)");
+          throw DiagramError(origin + "/params/" + k + ": unknown parameter '" + k + "' for " +
+                             type + " (it takes: width)");
       const auto width = p.integer("width", 1);
       if (width < 1 || width > kMaxWidth)
         throw DiagramError(origin + "/params/width: expected an integer from 1 to " +
                            std::to_string(kMaxWidth));
       const bool in = type == "Inport";
-      const std::string owner = prefix.empty() ? "the top-level diagram" : "subsystem '" +
-                                                                               prefix.substr(0, prefix.size() - 1) + "'";
+      const std::string owner = prefix.empty()
+                                    ? "the top-level diagram"
+                                    : "subsystem '" + prefix.substr(0, prefix.size() - 1) + "'";
       std::string description =
           std::string(in ? "input" : "output") + " port '" + name + "' of " + owner;
       if (prefix.empty() && in)
-        description += " (an Inport exports an input of a subsystem file; in the diagram that is "
-                       "run, nothing drives it)";
+        description +=
+            " (an Inport exports an input of a subsystem file; in the diagram that is "
+            "run, nothing drives it)";
       builder_.add_port(full, static_cast<int>(width), description, origin);
       local.kind = in ? Kind::kInport : Kind::kOutport;
       locals.emplace(name, std::move(local));
@@ -557,9 +572,10 @@ class Loader {
     }
     if (Registry::global().find(type) == nullptr) {
       std::string known;
-      for (const BlockType* t : Registry::global().all()) known += (known.empty() ? "" : ", ") + t->name;
-      throw DiagramError(origin + "/type: unknown block type '" + type + "' (known types: " + known +
-                         ", Inport, Outport; `flotilla blocks` lists them)");
+      for (const BlockType* t : Registry::global().all())
+        known += (known.empty() ? "" : ", ") + t->name;
+      throw DiagramError(origin + "/type: unknown block type '" + type + "' (known types: " +
+                         known + ", Inport, Outport; `flotilla blocks` lists them)");
     }
     check_widths(params, origin + "/params");
     builder_.add(full, Registry::global().make(type, Params(params, origin + "/params")), origin,
@@ -601,19 +617,21 @@ class Loader {
         return prefix + ref;
       case Kind::kInport:
         if (!source)
-          throw DiagramError(file + ": " + path + ": '" + ref +
-                             "' is an Inport: inside its diagram it is a source, not a destination");
+          throw DiagramError(
+              file + ": " + path + ": '" + ref +
+              "' is an Inport: inside its diagram it is a source, not a destination");
         if (!port.empty() && port != "y")
-          throw DiagramError(file + ": " + path + ": Inport '" + block + "' has one output; write '" +
-                             block + "'");
+          throw DiagramError(file + ": " + path + ": Inport '" + block +
+                             "' has one output; write '" + block + "'");
         return prefix + block + ".y";
       case Kind::kOutport:
         if (source)
-          throw DiagramError(file + ": " + path + ": '" + ref +
-                             "' is an Outport: inside its diagram it is a destination, not a source");
+          throw DiagramError(
+              file + ": " + path + ": '" + ref +
+              "' is an Outport: inside its diagram it is a destination, not a source");
         if (!port.empty() && port != "u")
-          throw DiagramError(file + ": " + path + ": Outport '" + block + "' has one input; write '" +
-                             block + "'");
+          throw DiagramError(file + ": " + path + ": Outport '" + block +
+                             "' has one input; write '" + block + "'");
         return prefix + block + ".u";
       case Kind::kSubsystem: {
         const auto& ports = source ? local.outports : local.inports;
@@ -623,12 +641,11 @@ class Loader {
         if (std::find(ports.begin(), ports.end(), p) == ports.end()) {
           const bool wrong_direction = std::find(other.begin(), other.end(), p) != other.end();
           throw DiagramError(file + ": " + path + ": " +
-                             (wrong_direction ? "'" + ref + "' is an " +
-                                                    (source ? "input" : "output") +
-                                                    " of subsystem '" + block + "'; "
-                                              : "subsystem '" + block + "' (" + local.file +
-                                                    ") has no " + (source ? "output" : "input") +
-                                                    " port '" + p + "'; ") +
+                             (wrong_direction
+                                  ? "'" + ref + "' is an " + (source ? "input" : "output") +
+                                        " of subsystem '" + block + "'; "
+                                  : "subsystem '" + block + "' (" + local.file + ") has no " +
+                                        (source ? "output" : "input") + " port '" + p + "'; ") +
                              "its " + (source ? "outputs" : "inputs") + ": " + join(ports));
         }
         return prefix + block + "/" + p + (source ? ".y" : ".u");
@@ -639,7 +656,8 @@ class Loader {
 
   void connect(const std::string& file, const Json& spec, const std::string& path,
                const std::string& prefix, const std::map<std::string, LocalBlock>& locals) {
-    check_object(spec, file, path, "a connection {\"from\": \"block.port\", \"to\": \"block.port\"}",
+    check_object(spec, file, path,
+                 "a connection {\"from\": \"block.port\", \"to\": \"block.port\"}",
                  {"from", "to", "comment"});
     if (!spec.contains("from") || !spec.contains("to"))
       throw DiagramError(file + ": " + path + ": a connection needs \"from\" and \"to\"");
@@ -657,14 +675,17 @@ class Loader {
         targets.emplace_back(to[i].get<std::string>(), path + "/to/" + std::to_string(i));
       }
     } else {
-      throw DiagramError(file + ": " + path + "/to: expected \"block.port\" or a non-empty array of them, got " +
+      throw DiagramError(file + ": " + path +
+                         "/to: expected \"block.port\" or a non-empty array of them, got " +
                          type_name(to));
     }
     for (const auto& [target, tpath] : targets)
-      builder_.connect(src, endpoint(file, target, false, tpath, prefix, locals), file + ": " + path);
+      builder_.connect(src, endpoint(file, target, false, tpath, prefix, locals),
+                       file + ": " + path);
   }
 
-  std::string log_reference(const std::string& file, const std::string& ref, const std::string& path,
+  std::string log_reference(const std::string& file, const std::string& ref,
+                            const std::string& path,
                             const std::map<std::string, LocalBlock>& locals) {
     std::string base = ref, index;
     if (auto open = ref.find('['); open != std::string::npos) {
@@ -678,9 +699,10 @@ class Loader {
     if (it->second.kind == Kind::kSubsystem) {
       std::string p = port;
       if (p.empty() && it->second.outports.size() == 1) p = it->second.outports[0];
-      if (std::find(it->second.outports.begin(), it->second.outports.end(), p) == it->second.outports.end())
-        throw DiagramError(file + ": " + path + ": subsystem '" + block + "' has no output port '" + p +
-                           "' (its outputs: " + join(it->second.outports) + ")");
+      if (std::find(it->second.outports.begin(), it->second.outports.end(), p) ==
+          it->second.outports.end())
+        throw DiagramError(file + ": " + path + ": subsystem '" + block + "' has no output port '" +
+                           p + "' (its outputs: " + join(it->second.outports) + ")");
       return block + "/" + p + ".y" + index;
     }
     if (it->second.kind == Kind::kInport || it->second.kind == Kind::kOutport) {
@@ -697,8 +719,8 @@ class Loader {
     SolverSettings s;
     if (!root.contains("solver")) return s;
     check_object(root["solver"], file, "/solver", "an object of solver settings",
-                 {"method", "linear_solver", "rtol", "atol", "max_step", "initial_step", "max_steps",
-                  "rk4_step", "t_start", "t_final", "output_interval", "comment"});
+                 {"method", "linear_solver", "rtol", "atol", "max_step", "initial_step",
+                  "max_steps", "rk4_step", "t_start", "t_final", "output_interval", "comment"});
     Json raw = root["solver"];
     raw.erase("comment");
     const Json solver = scope.resolve(raw, "/solver");

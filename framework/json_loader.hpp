@@ -26,11 +26,11 @@ struct LoadOptions {
 };
 
 struct VariantInfo {
-  std::string path;     // e.g. "vessel1/adaptation" ("adaptation" at top level)
-  std::string name;     // e.g. "adaptation"
-  std::string choice;   // the active choice
+  std::string path;    // e.g. "vessel1/adaptation" ("adaptation" at top level)
+  std::string name;    // e.g. "adaptation"
+  std::string choice;  // the active choice
   std::vector<std::string> choices;
-  std::string origin;   // file and JSON path of its declaration
+  std::string origin;  // file and JSON path of its declaration
 };
 
 struct LoadedDiagram {

@@ -13,15 +13,21 @@ namespace {
 
 const std::map<std::string, MetricOp>& op_names() {
   static const std::map<std::string, MetricOp> names = {
-      {"final", MetricOp::kFinal},     {"max", MetricOp::kMax},
-      {"min", MetricOp::kMin},         {"max_abs", MetricOp::kMaxAbs},
-      {"mean", MetricOp::kMean},       {"rms", MetricOp::kRms},
+      {"final", MetricOp::kFinal},
+      {"max", MetricOp::kMax},
+      {"min", MetricOp::kMin},
+      {"max_abs", MetricOp::kMaxAbs},
+      {"mean", MetricOp::kMean},
+      {"rms", MetricOp::kRms},
       {"total_variation", MetricOp::kTotalVariation},
-      {"rms_error", MetricOp::kRmsError}, {"rms_norm", MetricOp::kRmsNorm}};
+      {"rms_error", MetricOp::kRmsError},
+      {"rms_norm", MetricOp::kRmsNorm}};
   return names;
 }
 
-bool is_group(const Json& element) { return element.is_array(); }
+bool is_group(const Json& element) {
+  return element.is_array();
+}
 
 void check_element(const Json& element, MetricOp op, const std::string& where) {
   auto check_name = [&](const Json& n, const std::string& at) {
@@ -63,9 +69,12 @@ std::pair<std::size_t, std::size_t> window(const MetricSpec& m, const CsvTable& 
 double single(MetricOp op, const std::vector<double>& c, std::size_t b, std::size_t e) {
   double acc = 0.0;
   switch (op) {
-    case MetricOp::kFinal: return c[e - 1];
-    case MetricOp::kMax: return *std::max_element(c.begin() + static_cast<long>(b), c.begin() + static_cast<long>(e));
-    case MetricOp::kMin: return *std::min_element(c.begin() + static_cast<long>(b), c.begin() + static_cast<long>(e));
+    case MetricOp::kFinal:
+      return c[e - 1];
+    case MetricOp::kMax:
+      return *std::max_element(c.begin() + static_cast<long>(b), c.begin() + static_cast<long>(e));
+    case MetricOp::kMin:
+      return *std::min_element(c.begin() + static_cast<long>(b), c.begin() + static_cast<long>(e));
     case MetricOp::kMaxAbs:
       for (std::size_t k = b; k < e; ++k) acc = std::max(acc, std::fabs(c[k]));
       return acc;
@@ -79,7 +88,8 @@ double single(MetricOp op, const std::vector<double>& c, std::size_t b, std::siz
       for (std::size_t k = b + 1; k < e; ++k) acc += std::fabs(c[k] - c[k - 1]);
       return acc;
     case MetricOp::kRmsError:
-    case MetricOp::kRmsNorm: break;
+    case MetricOp::kRmsNorm:
+      break;
   }
   throw std::logic_error("metric operation needs a group");
 }
@@ -127,15 +137,16 @@ std::vector<MetricSpec> parse_metrics(const Json& section, const std::string& wh
     const std::string at = where + "/" + name;
     if (!spec.is_object()) throw DiagramError(at + ": expected an object {\"op\", \"column\"}");
     for (const auto& [k, v] : spec.items())
-      if (k != "op" && k != "column" && k != "columns" && k != "from" && k != "to" &&
-          k != "last" && k != "labels" && k != "description")
+      if (k != "op" && k != "column" && k != "columns" && k != "from" && k != "to" && k != "last" &&
+          k != "labels" && k != "description")
         throw DiagramError(at + "/" + k + ": unknown key '" + k +
                            "' (allowed: op, column, columns, from, to, last, labels, description)");
     MetricSpec m;
     m.name = name;
     if (!spec.contains("op") || !spec["op"].is_string())
-      throw DiagramError(at + "/op: expected one of final, max, min, max_abs, mean, rms, "
-                              "total_variation, rms_error, rms_norm");
+      throw DiagramError(at +
+                         "/op: expected one of final, max, min, max_abs, mean, rms, "
+                         "total_variation, rms_error, rms_norm");
     auto it = op_names().find(spec["op"].get<std::string>());
     if (it == op_names().end())
       throw DiagramError(at + "/op: unknown operation '" + spec["op"].get<std::string>() +
@@ -143,8 +154,9 @@ std::vector<MetricSpec> parse_metrics(const Json& section, const std::string& wh
                          "rms_error or rms_norm)");
     m.op = it->second;
     if (spec.contains("column") == spec.contains("columns"))
-      throw DiagramError(at + ": give exactly one of \"column\" (one result) and \"columns\" (a "
-                              "list of results)");
+      throw DiagramError(at +
+                         ": give exactly one of \"column\" (one result) and \"columns\" (a "
+                         "list of results)");
     m.list = spec.contains("columns");
     m.columns = m.list ? spec["columns"] : spec["column"];
     if (m.list) {
@@ -157,7 +169,8 @@ std::vector<MetricSpec> parse_metrics(const Json& section, const std::string& wh
     }
     auto time = [&](const char* key) -> std::optional<double> {
       if (!spec.contains(key)) return std::nullopt;
-      if (!spec[key].is_number()) throw DiagramError(at + "/" + key + ": expected a time in seconds");
+      if (!spec[key].is_number())
+        throw DiagramError(at + "/" + key + ": expected a time in seconds");
       return spec[key].get<double>();
     };
     m.from = time("from");
@@ -176,7 +189,8 @@ std::vector<MetricSpec> parse_metrics(const Json& section, const std::string& wh
       }
     }
     if (spec.contains("description")) {
-      if (!spec["description"].is_string()) throw DiagramError(at + "/description: expected a string");
+      if (!spec["description"].is_string())
+        throw DiagramError(at + "/description: expected a string");
       m.description = spec["description"].get<std::string>();
     }
     out.push_back(std::move(m));
@@ -187,7 +201,8 @@ std::vector<MetricSpec> parse_metrics(const Json& section, const std::string& wh
 std::vector<std::string> metric_columns(const std::vector<MetricSpec>& metrics) {
   std::vector<std::string> out;
   auto add = [&](const Json& element) {
-    if (element.is_string()) out.push_back(element.get<std::string>());
+    if (element.is_string())
+      out.push_back(element.get<std::string>());
     else
       for (const auto& n : element) out.push_back(n.get<std::string>());
   };

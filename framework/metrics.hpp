@@ -26,7 +26,17 @@
 
 namespace flotilla {
 
-enum class MetricOp { kFinal, kMax, kMin, kMaxAbs, kMean, kRms, kTotalVariation, kRmsError, kRmsNorm };
+enum class MetricOp {
+  kFinal,
+  kMax,
+  kMin,
+  kMaxAbs,
+  kMean,
+  kRms,
+  kTotalVariation,
+  kRmsError,
+  kRmsNorm
+};
 
 struct MetricSpec {
   std::string name;

@@ -5,11 +5,14 @@
 
 namespace flotilla {
 
-Params::Params(Json values, std::string where) : values_(std::move(values)), where_(std::move(where)) {
+Params::Params(Json values, std::string where)
+    : values_(std::move(values)), where_(std::move(where)) {
   if (!values_.is_object()) throw DiagramError(where_ + ": expected an object of parameters");
 }
 
-bool Params::has(const std::string& key) const { return values_.contains(key); }
+bool Params::has(const std::string& key) const {
+  return values_.contains(key);
+}
 
 DiagramError Params::error(const std::string& key, const std::string& what) const {
   return DiagramError(where_ + "/" + key + ": " + what);
@@ -22,7 +25,9 @@ const Json& Params::require(const std::string& key, const char* expected) const 
   return *it;
 }
 
-const Json& Params::raw(const std::string& key) const { return require(key, "a value"); }
+const Json& Params::raw(const std::string& key) const {
+  return require(key, "a value");
+}
 
 double Params::number_at(const Json& value, const std::string& path, const char* expected) const {
   if (!value.is_number())
@@ -86,8 +91,8 @@ Eigen::VectorXd Params::vector(const std::string& key, int size) const {
   if (v.is_number()) return Eigen::VectorXd::Constant(size, number_at(v, key, "a number"));
   Eigen::VectorXd out = vector(key);
   if (out.size() != size)
-    throw error(key, "expected " + std::to_string(size) + " numbers, got " +
-                         std::to_string(out.size()));
+    throw error(key,
+                "expected " + std::to_string(size) + " numbers, got " + std::to_string(out.size()));
   return out;
 }
 
@@ -95,8 +100,8 @@ Eigen::MatrixXd Params::matrix(const std::string& key) const {
   const Json& v = require(key, "a matrix (an array of rows)");
   if (v.is_number()) return Eigen::MatrixXd::Constant(1, 1, number_at(v, key, "a number"));
   if (!v.is_array() || v.empty() || !v[0].is_array() || v[0].empty())
-    throw error(key, "expected a matrix as an array of rows, e.g. [[1, 0], [0, 1]], got " +
-                         v.dump());
+    throw error(key,
+                "expected a matrix as an array of rows, e.g. [[1, 0], [0, 1]], got " + v.dump());
   const auto rows = v.size();
   const auto cols = v[0].size();
   Eigen::MatrixXd out(static_cast<Eigen::Index>(rows), static_cast<Eigen::Index>(cols));

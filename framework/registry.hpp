@@ -65,7 +65,8 @@ class Registry {
 
 }  // namespace flotilla
 
-#define FLOTILLA_REGISTER_BLOCK(ident, ...)                   \
-  namespace {                                                 \
-  const bool ident##_registered = ::flotilla::Registry::global().add(::flotilla::BlockType __VA_ARGS__); \
+#define FLOTILLA_REGISTER_BLOCK(ident, ...)                                  \
+  namespace {                                                                \
+  const bool ident##_registered =                                            \
+      ::flotilla::Registry::global().add(::flotilla::BlockType __VA_ARGS__); \
   }

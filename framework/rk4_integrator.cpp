@@ -34,9 +34,9 @@ void Rk4Integrator::advance(double tout, double /*tstop*/, std::span<double> x) 
   if (span > 0.0) {
     const double ratio = span / step_;
     const double nearest = std::round(ratio);
-    const long n = std::max(1L, static_cast<long>(std::fabs(ratio - nearest) <= 1e-9 * nearest
-                                                      ? nearest
-                                                      : std::ceil(ratio)));
+    const long n = std::max(
+        1L, static_cast<long>(std::fabs(ratio - nearest) <= 1e-9 * nearest ? nearest
+                                                                           : std::ceil(ratio)));
     const double h = span / static_cast<double>(n);
     const std::size_t m = x_.size();
     const double t0 = t_;

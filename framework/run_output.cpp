@@ -5,8 +5,8 @@
 
 #include "framework/csv_sink.hpp"
 #include "framework/csv_table.hpp"
-#include "framework/metrics.hpp"
 #include "framework/error.hpp"
+#include "framework/metrics.hpp"
 
 namespace flotilla {
 
@@ -74,8 +74,8 @@ RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& s
   }
   if (result.status == RunResult::Status::kCompleted && !diagram.metrics.empty()) {
     const std::string metrics_path = (fs::path(directory) / "metrics.json").string();
-    const Json metrics =
-        compute_metrics(diagram.metrics, read_csv_table((fs::path(directory) / "signals.csv").string()));
+    const Json metrics = compute_metrics(
+        diagram.metrics, read_csv_table((fs::path(directory) / "signals.csv").string()));
     std::ofstream out(metrics_path, std::ios::binary | std::ios::trunc);
     out << metrics.dump(2) << "\n";
     if (!out) throw Error("cannot write '" + metrics_path + "'");

@@ -6,12 +6,12 @@ namespace flotilla {
 
 struct RunStats {
   long steps = 0;
-  long rhs_evaluations = 0;          // right-hand-side calls by the integrator
-  long jacobian_evaluations = 0;     // dense: difference-quotient Jacobians
+  long rhs_evaluations = 0;       // right-hand-side calls by the integrator
+  long jacobian_evaluations = 0;  // dense: difference-quotient Jacobians
   long linear_setups = 0;
-  long linear_iterations = 0;        // Krylov: GMRES iterations
-  long jacobian_vector_products = 0; // Krylov: Jv products
-  long linear_rhs_evaluations = 0;   // RHS calls made for Jacobians or Jv
+  long linear_iterations = 0;         // Krylov: GMRES iterations
+  long jacobian_vector_products = 0;  // Krylov: Jv products
+  long linear_rhs_evaluations = 0;    // RHS calls made for Jacobians or Jv
   long nonlinear_iterations = 0;
   long nonlinear_convergence_failures = 0;
   long error_test_failures = 0;

@@ -27,9 +27,12 @@ std::vector<LogColumn> resolve_log(const System& system,
 
 std::string to_string(RunResult::Status status) {
   switch (status) {
-    case RunResult::Status::kCompleted: return "completed";
-    case RunResult::Status::kFailed: return "failed";
-    case RunResult::Status::kInterrupted: return "interrupted";
+    case RunResult::Status::kCompleted:
+      return "completed";
+    case RunResult::Status::kFailed:
+      return "failed";
+    case RunResult::Status::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -66,7 +69,8 @@ Simulator::Simulator(const System& system, SolverSettings settings)
       throw DiagramError(sb.origin + ": block '" + sb.name +
                          "' has a sample time and continuous state; a block is one or the other");
     for (std::size_t i = 0; i < sb.input_offsets.size(); ++i)
-      input_slices_[b].push_back({signals_.data() + sb.input_offsets[i], block.input_ports()[i].width});
+      input_slices_[b].push_back(
+          {signals_.data() + sb.input_offsets[i], block.input_ports()[i].width});
     for (std::size_t i = 0; i < sb.output_offsets.size(); ++i)
       output_slices_[b].push_back(
           {signals_.data() + sb.output_offsets[i], block.output_ports()[i].width});
@@ -74,7 +78,8 @@ Simulator::Simulator(const System& system, SolverSettings settings)
                            block.continuous_state_size(), sb.discrete_offset,
                            block.discrete_state_size());
     if (block.continuous_state_size() > 0) stateful_blocks_.push_back(static_cast<int>(b));
-    if (sb.sample_time_index >= 0) blocks_by_rate_[sb.sample_time_index].push_back(static_cast<int>(b));
+    if (sb.sample_time_index >= 0)
+      blocks_by_rate_[sb.sample_time_index].push_back(static_cast<int>(b));
   }
   for (const OutputStep& step : system_.execution_order())
     if (!blocks[step.block].block->is_discrete()) continuous_steps_.push_back(step);
@@ -147,7 +152,8 @@ void Simulator::initialize() {
   }
   for (std::size_t b = 0; b < blocks.size(); ++b) init_block(static_cast<int>(b));
   for (double v : x_)
-    if (!std::isfinite(v)) throw SolverError("the initial state is not finite", settings_.start_time);
+    if (!std::isfinite(v))
+      throw SolverError("the initial state is not finite", settings_.start_time);
 }
 
 void Simulator::log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink) {

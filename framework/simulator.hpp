@@ -92,11 +92,11 @@ class Simulator final : private OdeSystem {
   std::vector<std::vector<Slice>> input_slices_;
   std::vector<std::vector<Slice>> output_slices_;
   std::vector<Context> contexts_;
-  std::vector<OutputStep> continuous_steps_;  // execution order without discrete blocks
-  std::vector<int> stateful_blocks_;          // blocks with continuous state
+  std::vector<OutputStep> continuous_steps_;      // execution order without discrete blocks
+  std::vector<int> stateful_blocks_;              // blocks with continuous state
   std::vector<std::vector<int>> blocks_by_rate_;  // discrete blocks by sample time index
-  std::vector<char> hitting_;                 // per block: hits at the current event
-  std::vector<double> hit_times_;             // per rate: its tick time at the current event
+  std::vector<char> hitting_;                     // per block: hits at the current event
+  std::vector<double> hit_times_;                 // per rate: its tick time at the current event
 };
 
 }  // namespace flotilla

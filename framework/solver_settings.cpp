@@ -9,19 +9,26 @@ namespace flotilla {
 
 std::string to_string(Method method) {
   switch (method) {
-    case Method::kBdf: return "bdf";
-    case Method::kAdams: return "adams";
-    case Method::kRk4: return "rk4";
+    case Method::kBdf:
+      return "bdf";
+    case Method::kAdams:
+      return "adams";
+    case Method::kRk4:
+      return "rk4";
   }
   return "?";
 }
 
 std::string to_string(LinearSolver solver) {
   switch (solver) {
-    case LinearSolver::kAutomatic: return "auto";
-    case LinearSolver::kDense: return "dense";
-    case LinearSolver::kKrylov: return "krylov";
-    case LinearSolver::kNone: return "none";
+    case LinearSolver::kAutomatic:
+      return "auto";
+    case LinearSolver::kDense:
+      return "dense";
+    case LinearSolver::kKrylov:
+      return "krylov";
+    case LinearSolver::kNone:
+      return "none";
   }
   return "?";
 }
@@ -38,8 +45,7 @@ LinearSolver parse_linear_solver(const std::string& name) {
   if (name == "dense") return LinearSolver::kDense;
   if (name == "krylov") return LinearSolver::kKrylov;
   if (name == "none") return LinearSolver::kNone;
-  throw DiagramError("unknown linear solver '" + name +
-                     "' (expected auto, dense, krylov or none)");
+  throw DiagramError("unknown linear solver '" + name + "' (expected auto, dense, krylov or none)");
 }
 
 void validate(const SolverSettings& s) {
@@ -47,7 +53,8 @@ void validate(const SolverSettings& s) {
     throw SolverSettingError(key, std::string(key) + " " + what);
   };
   auto positive = [&](double v, const char* key) {
-    if (!(v > 0.0) || !std::isfinite(v)) fail(key, "must be a positive number, got " + format_number(v));
+    if (!(v > 0.0) || !std::isfinite(v))
+      fail(key, "must be a positive number, got " + format_number(v));
   };
   positive(s.relative_tolerance, "rtol");
   positive(s.absolute_tolerance, "atol");

@@ -18,7 +18,9 @@ namespace {
 
 std::atomic<bool> g_interrupted{false};
 
-extern "C" void on_signal(int) { g_interrupted.store(true); }
+extern "C" void on_signal(int) {
+  g_interrupted.store(true);
+}
 
 int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOverrides& s,
                 const std::string& out_dir) {
@@ -81,7 +83,8 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
   }
   if (request.variant.empty())
     throw flotilla::DiagramError(
-        "compare: name the variant to compare and its choices, e.g. --variant adaptation=pndsc,ndsc");
+        "compare: name the variant to compare and its choices, e.g. --variant "
+        "adaptation=pndsc,ndsc");
   request.fixed = fixed.load_options();
   request.adjust_solver = [&](flotilla::SolverSettings& settings) { s.apply(settings); };
   std::signal(SIGINT, on_signal);
@@ -90,7 +93,8 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
   request.run_options = [&](const std::string& choice, const flotilla::SolverSettings& settings) {
     std::cout << "flotilla: running " << request.variant << " = " << choice << "\n" << std::flush;
     bars.clear();  // ends the previous bar's line
-    bars.push_back(std::make_unique<flotilla::cli::ProgressBar>(settings.start_time, settings.final_time));
+    bars.push_back(
+        std::make_unique<flotilla::cli::ProgressBar>(settings.start_time, settings.final_time));
     flotilla::RunOptions options;
     auto* bar = bars.back().get();
     options.progress = [bar](double t) { bar->update(t); };
@@ -135,8 +139,7 @@ int blocks_command(const std::string& only) {
                "    param width : integer = 1\n"
                "Outport  [subsystem]  exports an output of a subsystem file\n"
                "    param width : integer = 1\n";
-  if (!found && !only.empty())
-    throw flotilla::DiagramError("unknown block type '" + only + "'");
+  if (!found && !only.empty()) throw flotilla::DiagramError("unknown block type '" + only + "'");
   return 0;
 }
 
@@ -173,7 +176,8 @@ int main(int argc, char** argv) {
   check_diagram.add_to(*check);
 
   std::string only_type;
-  auto* blocks = app.add_subcommand("blocks", "list the block types with their ports and parameters");
+  auto* blocks =
+      app.add_subcommand("blocks", "list the block types with their ports and parameters");
   blocks->add_option("type", only_type, "show only this type");
 
   flotilla::cli::DiagramOptions graph_diagram;
@@ -193,13 +197,15 @@ int main(int argc, char** argv) {
     if (*run) return run_command(run_diagram, run_solver, out_dir);
     if (*compare) return compare_command(compare_diagram, compare_solver, compare_dir, !no_figures);
     if (*check) {
-      const auto diagram = flotilla::load_diagram(check_diagram.diagram, check_diagram.load_options());
+      const auto diagram =
+          flotilla::load_diagram(check_diagram.diagram, check_diagram.load_options());
       std::cout << flotilla::describe(diagram);
       return 0;
     }
     if (*blocks) return blocks_command(only_type);
     if (*graph) {
-      const auto diagram = flotilla::load_diagram(graph_diagram.diagram, graph_diagram.load_options());
+      const auto diagram =
+          flotilla::load_diagram(graph_diagram.diagram, graph_diagram.load_options());
       const std::string dot = flotilla::to_dot(diagram);
       if (dot_path.empty()) {
         std::cout << dot;

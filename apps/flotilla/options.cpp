@@ -50,7 +50,8 @@ LoadOptions DiagramOptions::load_options() const {
 void SolverOverrides::add_to(CLI::App& app) {
   app.add_option("--solver", method, "integration method: bdf, adams or rk4")
       ->check(CLI::IsMember({"bdf", "adams", "rk4"}));
-  app.add_option("--linear-solver", linear_solver, "Newton linear solver: auto, dense, krylov, none")
+  app.add_option("--linear-solver", linear_solver,
+                 "Newton linear solver: auto, dense, krylov, none")
       ->check(CLI::IsMember({"auto", "dense", "krylov", "none"}));
   app.add_option("--rtol", rtol, "relative tolerance");
   app.add_option("--atol", atol, "absolute tolerance");

@@ -21,7 +21,8 @@ ProgressBar::~ProgressBar() {
 void ProgressBar::update(double t) {
   if (!terminal_) return;
   const auto now = std::chrono::steady_clock::now();
-  if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) return;
+  if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100))
+    return;
   last_ = now;
   shown_ = true;
   const double fraction = std::clamp((t - t_start_) / (t_final_ - t_start_), 0.0, 1.0);

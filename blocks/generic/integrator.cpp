@@ -13,9 +13,13 @@ Integrator::Integrator(Eigen::VectorXd initial_condition)
   declare_continuous_state(n);
 }
 
-void Integrator::outputs(const Context& ctx) const { ctx.output(0) = ctx.state(); }
+void Integrator::outputs(const Context& ctx) const {
+  ctx.output(0) = ctx.state();
+}
 
-void Integrator::derivatives(const Context& ctx, VectorMap xdot) const { xdot = ctx.input(0); }
+void Integrator::derivatives(const Context& ctx, VectorMap xdot) const {
+  xdot = ctx.input(0);
+}
 
 void Integrator::initial_conditions(const Context&, VectorMap x0, VectorMap) const {
   x0 = initial_condition_;

@@ -12,10 +12,26 @@ namespace {
 
 TEST(GenericBlockCatalog, EveryTypeIsRegisteredAndDocumented) {
   const std::set<std::string> categories = {"sources", "math", "continuous", "discrete"};
-  for (const char* name :
-       {"Constant", "Step", "Sine", "Clock", "BandLimitedWhiteNoise", "Gain", "Sum", "Product",
-        "Mux", "Demux", "Selector", "Saturation", "Integrator", "StateSpace", "FirstOrderFilter",
-        "Quadrature", "ZeroOrderHold", "UnitDelay", "DiscreteStateSpace", "Norm"}) {
+  for (const char* name : {"Constant",
+                           "Step",
+                           "Sine",
+                           "Clock",
+                           "BandLimitedWhiteNoise",
+                           "Gain",
+                           "Sum",
+                           "Product",
+                           "Mux",
+                           "Demux",
+                           "Selector",
+                           "Saturation",
+                           "Integrator",
+                           "StateSpace",
+                           "FirstOrderFilter",
+                           "Quadrature",
+                           "ZeroOrderHold",
+                           "UnitDelay",
+                           "DiscreteStateSpace",
+                           "Norm"}) {
     SCOPED_TRACE(name);
     const BlockType* type = Registry::global().find(name);
     ASSERT_NE(type, nullptr);

@@ -46,7 +46,8 @@ TEST_P(EveryDiagram, RunsToCompletionTwiceWithByteIdenticalCsv) {
   EXPECT_GE(report["statistics"]["wall_seconds"].get<double>(), 0.0);
   EXPECT_TRUE(report["solver"].contains("rtol"));
   EXPECT_TRUE(report.contains("variants"));
-  EXPECT_EQ(read_csv(a + "/signals.csv").rows(), report["statistics"]["output_rows"].get<std::size_t>());
+  EXPECT_EQ(read_csv(a + "/signals.csv").rows(),
+            report["statistics"]["output_rows"].get<std::size_t>());
 }
 
 INSTANTIATE_TEST_SUITE_P(Repository, EveryDiagram, ::testing::ValuesIn(diagram_files(false)),
@@ -60,10 +61,10 @@ INSTANTIATE_TEST_SUITE_P(Repository, EveryDiagram, ::testing::ValuesIn(diagram_f
 TEST(Cli, BlocksListsEveryTypeWithPortsAndParameters) {
   const CommandResult r = run_flotilla("blocks");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* type : {"Constant", "Step", "Sine", "Clock", "Gain", "Sum", "Product", "Mux",
-                           "Demux", "Selector", "Saturation", "Integrator", "StateSpace",
-                           "FirstOrderFilter", "ZeroOrderHold", "UnitDelay",
-                           "BandLimitedWhiteNoise", "Quadrature", "DiscreteStateSpace"})
+  for (const char* type :
+       {"Constant", "Step", "Sine", "Clock", "Gain", "Sum", "Product", "Mux", "Demux", "Selector",
+        "Saturation", "Integrator", "StateSpace", "FirstOrderFilter", "ZeroOrderHold", "UnitDelay",
+        "BandLimitedWhiteNoise", "Quadrature", "DiscreteStateSpace"})
     EXPECT_NE(("\n" + r.out).find(std::string("\n") + type + "  ["), std::string::npos) << type;
   EXPECT_NE(r.out.find("param gain"), std::string::npos);
   EXPECT_NE(r.out.find("in   u"), std::string::npos);
@@ -84,7 +85,8 @@ TEST(Cli, ParamAndSolverOverridesApply) {
   const std::string dir = temp_dir("overrides");
   const CommandResult r = run_flotilla(
       "run diagrams/examples/mass_spring_damper.json --param k=9 --param \"c=2*0.3\" "
-      "--t-final 2 --solver adams --rtol 1e-8 --output-interval 0.5 --out " + dir);
+      "--t-final 2 --solver adams --rtol 1e-8 --output-interval 0.5 --out " +
+      dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto report = nlohmann::json::parse(read_file(dir + "/run.json"));
   EXPECT_EQ(report["parameters"]["k"], 9.0);
@@ -97,7 +99,8 @@ TEST(Cli, ParamAndSolverOverridesApply) {
 }
 
 TEST(Cli, HelpOnEachCommand) {
-  for (const char* cmd : {"--help", "run --help", "check --help", "blocks --help", "graph --help"}) {
+  for (const char* cmd :
+       {"--help", "run --help", "check --help", "blocks --help", "graph --help"}) {
     const CommandResult r = run_flotilla(cmd);
     EXPECT_EQ(r.exit_code, 0) << cmd;
     EXPECT_NE(r.out.find("Usage"), std::string::npos) << cmd;

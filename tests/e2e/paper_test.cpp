@@ -42,7 +42,8 @@ TEST(PaperSection3, PndscAgainstNdscOverTheFullRun) {
     EXPECT_GT(pndsc["wdot_L2"][i].get<double>(), 0.0);
     EXPECT_LT(10.0 * pndsc["wdot_L2"][i].get<double>(), ndsc["wdot_L2"][i].get<double>())
         << "vessel " << i + 1;
-    EXPECT_LT(pndsc["tau_tv"][i].get<double>(), ndsc["tau_tv"][i].get<double>()) << "vessel " << i + 1;
+    EXPECT_LT(pndsc["tau_tv"][i].get<double>(), ndsc["tau_tv"][i].get<double>())
+        << "vessel " << i + 1;
     EXPECT_EQ(pndsc["tau_peak"][i].size(), 3u);
   }
 
@@ -61,9 +62,10 @@ TEST(PaperSection3, PndscAgainstNdscOverTheFullRun) {
   const Csv log = read_csv(out + "/pndsc/signals.csv");
   EXPECT_EQ(log.rows(), 7001u);
   for (int i = 1; i <= 5; ++i)
-    for (const char* c : {"x", "y", "psi", "u", "v", "r"}) EXPECT_NO_THROW(log.at(c + std::to_string(i)));
-  for (const char* c : {"tau1_u", "tau5_r", "z1norm", "eF", "eC", "f1_u", "f1_v", "f1_r",
-                        "fhat1_u", "fhat1_v", "fhat1_r"})
+    for (const char* c : {"x", "y", "psi", "u", "v", "r"})
+      EXPECT_NO_THROW(log.at(c + std::to_string(i)));
+  for (const char* c : {"tau1_u", "tau5_r", "z1norm", "eF", "eC", "f1_u", "f1_v", "f1_r", "fhat1_u",
+                        "fhat1_v", "fhat1_r"})
     EXPECT_NO_THROW(log.at(c)) << c;
 }
 

@@ -2,9 +2,9 @@
 // temporaries are seen too), for every diagram of the repository.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
-#include <algorithm>
 #include <new>
 
 #include "framework/json_loader.hpp"

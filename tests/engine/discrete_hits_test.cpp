@@ -83,7 +83,8 @@ TEST(DiscreteHits, TwoRatesCoincideOnceAndKeepTheirOwnTicks) {
   ASSERT_EQ(r.status, RunResult::Status::kCompleted) << r.message;
   ASSERT_EQ(times[0].size(), 101u);  // 0, 0.1, ..., 10
   ASSERT_EQ(times[1].size(), 40u);   // 0.05, 0.3, ..., 9.8
-  for (std::size_t k = 0; k < times[0].size(); ++k) EXPECT_EQ(times[0][k], 0.1 * static_cast<double>(k));
+  for (std::size_t k = 0; k < times[0].size(); ++k)
+    EXPECT_EQ(times[0][k], 0.1 * static_cast<double>(k));
   for (std::size_t k = 0; k < times[1].size(); ++k)
     EXPECT_EQ(times[1][k], 0.05 + 0.25 * static_cast<double>(k));
   // 0.05 + 0.25 k meets 0.1 m at t = 0.55, 1.05, ...: 20 shared instants among 141 hits.

@@ -19,7 +19,9 @@ Json eval(const std::string& text) {
   });
 }
 
-double num(const std::string& text) { return eval(text).get<double>(); }
+double num(const std::string& text) {
+  return eval(text).get<double>();
+}
 
 TEST(Expression, ArithmeticAndPrecedence) {
   EXPECT_DOUBLE_EQ(num("-k/m"), -8.0);

@@ -38,7 +38,8 @@ TEST(Initialization, FilterStartsAtItsInputAtT0) {
   s.output_interval = 0.1;
   Simulator sim(system, s);
   MemorySink sink;
-  const RunResult r = sim.run(resolve_log(system, {{"nu", "filter.y"}, {"alpha", "alpha.y"}}), sink);
+  const RunResult r =
+      sim.run(resolve_log(system, {{"nu", "filter.y"}, {"alpha", "alpha.y"}}), sink);
   ASSERT_EQ(r.status, RunResult::Status::kCompleted) << r.message;
   EXPECT_EQ(sink.column("nu")[0], 6.0);
   EXPECT_EQ(sink.column("alpha")[0], 6.0);

@@ -52,9 +52,9 @@ TEST(Metrics, TimeWindows) {
     "last2": {"op": "max", "column": "a", "last": 2},
     "from_to": {"op": "min", "column": "a", "from": 1.5, "to": 3},
     "tv_last1": {"op": "total_variation", "column": "a", "last": 1}})");
-  EXPECT_EQ(m["last2"], 5.0);      // rows t = 2, 3, 4
-  EXPECT_EQ(m["from_to"], 0.0);    // rows t = 2, 3
-  EXPECT_EQ(m["tv_last1"], 5.0);   // rows t = 3, 4
+  EXPECT_EQ(m["last2"], 5.0);     // rows t = 2, 3, 4
+  EXPECT_EQ(m["from_to"], 0.0);   // rows t = 2, 3
+  EXPECT_EQ(m["tv_last1"], 5.0);  // rows t = 3, 4
   EXPECT_THROW(compute(R"({"x": {"op": "max", "column": "a", "from": 10}})"), Error);
 }
 
@@ -67,11 +67,18 @@ TEST(Metrics, BadSpecificationsNameThePath) {
     }
     return std::string("no error");
   };
-  EXPECT_NE(message(R"({"m": {"op": "median", "column": "a"}})").find("test.json: /metrics/m/op: unknown operation 'median'"), std::string::npos);
+  EXPECT_NE(message(R"({"m": {"op": "median", "column": "a"}})")
+                .find("test.json: /metrics/m/op: unknown operation 'median'"),
+            std::string::npos);
   EXPECT_NE(message(R"({"m": {"op": "max"}})").find("exactly one of"), std::string::npos);
-  EXPECT_NE(message(R"({"m": {"op": "rms_error", "column": ["a"]}})").find("group of two"), std::string::npos);
-  EXPECT_NE(message(R"({"m": {"op": "max", "column": "a", "last": 1, "from": 0}})").find("exclude each other"), std::string::npos);
-  EXPECT_NE(message(R"({"m": {"op": "max", "column": "a", "colour": 1}})").find("/metrics/m/colour: unknown key"), std::string::npos);
+  EXPECT_NE(message(R"({"m": {"op": "rms_error", "column": ["a"]}})").find("group of two"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"m": {"op": "max", "column": "a", "last": 1, "from": 0}})")
+                .find("exclude each other"),
+            std::string::npos);
+  EXPECT_NE(message(R"({"m": {"op": "max", "column": "a", "colour": 1}})")
+                .find("/metrics/m/colour: unknown key"),
+            std::string::npos);
   EXPECT_THROW(compute(R"({"m": {"op": "max", "column": "zz"}})"), Error);
 }
 

@@ -50,7 +50,8 @@ double max_relative_error(const std::vector<double>& t, const std::vector<double
                           const std::function<double(double)>& exact, double floor) {
   double worst = 0.0;
   for (std::size_t i = 0; i < t.size(); ++i)
-    worst = std::max(worst, std::fabs(got[i] - exact(t[i])) / std::max(floor, std::fabs(exact(t[i]))));
+    worst =
+        std::max(worst, std::fabs(got[i] - exact(t[i])) / std::max(floor, std::fabs(exact(t[i]))));
   return worst;
 }
 
@@ -65,8 +66,8 @@ TEST_P(AnalyticTest, ExponentialDecayTo1e6Relative) {
   ASSERT_EQ(r.status, RunResult::Status::kCompleted) << r.message;
   ASSERT_EQ(sink.times().size(), 101u);
   EXPECT_DOUBLE_EQ(sink.times().back(), 5.0);
-  const double err = max_relative_error(sink.times(), sink.column("x"),
-                                        [&](double t) { return 2.0 * std::exp(-a * t); }, 0.0);
+  const double err = max_relative_error(
+      sink.times(), sink.column("x"), [&](double t) { return 2.0 * std::exp(-a * t); }, 0.0);
   EXPECT_LT(err, 1e-6);
 }
 
@@ -78,11 +79,11 @@ TEST_P(AnalyticTest, HarmonicOscillatorTo1e6Relative) {
   const RunResult r = sim.run(resolve_log(system, {{"x", "pos.y"}, {"v", "vel.y"}}), sink);
   ASSERT_EQ(r.status, RunResult::Status::kCompleted) << r.message;
   // Relative to the amplitude (1 for x, w for v): the zero crossings have no relative scale.
-  EXPECT_LT(max_relative_error(sink.times(), sink.column("x"),
-                               [&](double t) { return std::cos(w * t); }, 1.0),
+  EXPECT_LT(max_relative_error(
+                sink.times(), sink.column("x"), [&](double t) { return std::cos(w * t); }, 1.0),
             1e-6);
-  EXPECT_LT(max_relative_error(sink.times(), sink.column("v"),
-                               [&](double t) { return -w * std::sin(w * t); }, w),
+  EXPECT_LT(max_relative_error(
+                sink.times(), sink.column("v"), [&](double t) { return -w * std::sin(w * t); }, w),
             1e-6);
 }
 

@@ -184,8 +184,8 @@ TEST_F(CliNoCrash, ModeratelyDeepInputIsHandled) {
   // deeper input is refused with a clear error, below.
   EXPECT_TRUE(
       Exited2(check("arrays.json", constant("c", repeat("[", 150) + "1" + repeat("]", 150)))));
-  const CommandResult r = check("parentheses.json", constant("c", "\"=" + repeat("(", 90) + "1" +
-                                                                      repeat(")", 90) + "\""));
+  const CommandResult r = check(
+      "parentheses.json", constant("c", "\"=" + repeat("(", 90) + "1" + repeat(")", 90) + "\""));
   ASSERT_TRUE(r.exited) << r.describe();
   EXPECT_EQ(r.exit_code, 0) << r.describe();
 }

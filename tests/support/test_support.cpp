@@ -12,8 +12,12 @@ namespace flotilla::test {
 
 namespace fs = std::filesystem;
 
-std::string source_dir() { return FLOTILLA_SOURCE_DIR; }
-std::string flotilla_binary() { return FLOTILLA_BINARY; }
+std::string source_dir() {
+  return FLOTILLA_SOURCE_DIR;
+}
+std::string flotilla_binary() {
+  return FLOTILLA_BINARY;
+}
 
 std::string read_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -32,7 +36,8 @@ std::string temp_dir(const std::string& name) {
 
 CommandResult run_flotilla(const std::string& arguments) {
   static int counter = 0;
-  const std::string dir = temp_dir("cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
+  const std::string dir =
+      temp_dir("cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string out = dir + "/out.txt";
   const std::string err = dir + "/err.txt";
   const std::string cmd = "cd '" + source_dir() + "' && '" + flotilla_binary() + "' " + arguments +
@@ -52,7 +57,9 @@ CommandResult run_flotilla(const std::string& arguments) {
   return r;
 }
 
-std::size_t Csv::rows() const { return columns.empty() ? 0 : columns.begin()->second.size(); }
+std::size_t Csv::rows() const {
+  return columns.empty() ? 0 : columns.begin()->second.size();
+}
 
 const std::vector<double>& Csv::at(const std::string& column) const {
   auto it = columns.find(column);

@@ -12,7 +12,7 @@ std::string source_dir();
 std::string flotilla_binary();
 
 struct CommandResult {
-  int exit_code = -1;     // the process's exit status; -1 if it did not exit normally
+  int exit_code = -1;      // the process's exit status; -1 if it did not exit normally
   bool signalled = false;  // killed by a signal (a crash)
   std::string out;
   std::string err;
