@@ -27,3 +27,16 @@ add_test(NAME schema.validates_every_diagram
          COMMAND ${FLOTILLA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/schema/validate_diagrams.py
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:flotilla>)
 set_tests_properties(schema.validates_every_diagram PROPERTIES TIMEOUT 120)
+
+# Style: every C++ file as clang-format (the repository's .clang-format) leaves it.
+find_program(FLOTILLA_CLANG_FORMAT clang-format)
+if(FLOTILLA_CLANG_FORMAT)
+  file(GLOB_RECURSE FLOTILLA_FORMATTED_SOURCES CONFIGURE_DEPENDS
+       ${PROJECT_SOURCE_DIR}/framework/*.cpp ${PROJECT_SOURCE_DIR}/framework/*.hpp
+       ${PROJECT_SOURCE_DIR}/blocks/*.cpp ${PROJECT_SOURCE_DIR}/blocks/*.hpp
+       ${PROJECT_SOURCE_DIR}/models/*.cpp ${PROJECT_SOURCE_DIR}/models/*.hpp
+       ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+  add_test(NAME style.clang_format
+           COMMAND ${FLOTILLA_CLANG_FORMAT} --dry-run --Werror ${FLOTILLA_FORMATTED_SOURCES})
+endif()
