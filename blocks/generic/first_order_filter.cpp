@@ -7,17 +7,8 @@
 
 namespace flotilla::blocks {
 
-namespace {
-double checked_inverse(double time_constant) {
-  if (!(time_constant > 0.0) || !std::isfinite(time_constant))
-    throw DiagramError("time_constant must be a positive number, got " +
-                       detail::format_number(time_constant));
-  return 1.0 / time_constant;
-}
-}  // namespace
-
 FirstOrderFilter::FirstOrderFilter(double time_constant, Eigen::VectorXd initial_condition)
-    : inverse_time_constant_(checked_inverse(time_constant)),
+    : inverse_time_constant_(detail::inverse_of_time_constant(time_constant)),
       initial_condition_(std::move(initial_condition)),
       start_at_input_(false) {
   const int n = static_cast<int>(initial_condition_.size());
@@ -27,7 +18,8 @@ FirstOrderFilter::FirstOrderFilter(double time_constant, Eigen::VectorXd initial
 }
 
 FirstOrderFilter::FirstOrderFilter(double time_constant, int width, bool start_at_input)
-    : inverse_time_constant_(checked_inverse(time_constant)), start_at_input_(start_at_input) {
+    : inverse_time_constant_(detail::inverse_of_time_constant(time_constant)),
+      start_at_input_(start_at_input) {
   if (width < 1) throw DiagramError("width must be >= 1, got " + std::to_string(width));
   initial_condition_ = Eigen::VectorXd::Zero(width);
   declare_input("u", width);

@@ -17,6 +17,15 @@ namespace flotilla::blocks::detail {
 
 using flotilla::format_number;
 
+// 1 / time_constant, after checking that the time constant is a positive number (for the
+// first-order blocks, which integrate with its inverse).
+inline double inverse_of_time_constant(double time_constant) {
+  if (!(time_constant > 0.0) || !std::isfinite(time_constant))
+    throw DiagramError("time_constant must be a positive number, got " +
+                       format_number(time_constant));
+  return 1.0 / time_constant;
+}
+
 // The largest width (and the largest index + 1) a parameter may give.
 inline constexpr std::int64_t kMaxWidth = 1 << 24;
 

@@ -7,17 +7,8 @@
 
 namespace flotilla::blocks {
 
-namespace {
-double checked_inverse(double time_constant) {
-  if (!(time_constant > 0.0) || !std::isfinite(time_constant))
-    throw DiagramError("time_constant must be a positive number, got " +
-                       detail::format_number(time_constant));
-  return 1.0 / time_constant;
-}
-}  // namespace
-
 GaussMarkov::GaussMarkov(double time_constant, Eigen::VectorXd initial_condition)
-    : inverse_time_constant_(checked_inverse(time_constant)),
+    : inverse_time_constant_(detail::inverse_of_time_constant(time_constant)),
       initial_condition_(std::move(initial_condition)) {
   const int n = static_cast<int>(initial_condition_.size());
   if (n < 1) throw DiagramError("initial_condition must have at least one entry");

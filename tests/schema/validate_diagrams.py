@@ -102,6 +102,35 @@ SUBSYSTEM = {
     "solver": {"t_final": 1},
 }
 
+# Data files for {"$include"}, written next to the cases as well.
+MODEL = {
+    "description": "CyberShip II, as in models/cybership2.json",
+    "M": [[25.8, 0.0, 0.0], [0.0, 33.8, 1.0948], [0.0, 1.0948, 2.76]],
+    "coriolis": {"m11": 25.8, "m22": 33.8, "m23": 1.0948},
+    "damping": {"d11": [0.72, 1.33, 5.87], "d22": [0.8896, 36.5, 0.805],
+                "d23": [7.25, 0.845, 3.45], "d32": [0.0313, 3.96, 0.130],
+                "d33": [1.90, -0.080, 0.75]},
+}
+DATA_FILES = {
+    "sub.json": SUBSYSTEM,
+    "model.json": MODEL,
+    "data.json": {"gain": 2, "K": [[1, 0], [0, 3]], "window": {"last": 0.5}},
+    "metric.json": {"op": "max_abs", "column": "y", "description": "from metric.json"},
+    "K.json": [[1, 0], [0, 3]],
+}
+
+LOGGED = {"t": "c", "y": "g.y", "v": "v.y"}  # the columns the metrics and figures cases read
+
+
+def logged(**sections):
+    """A diagram with the columns t, y (= 2 t) and v[0], v[1] (= [t, -t]) logged."""
+    return diagram(CLOCK, {"name": "g", "type": "Gain", "params": {"gain": 2}},
+                   {"name": "v", "type": "Gain", "params": {"gain": [[1], [-1]]}},
+                   connections=[{"from": "c", "to": ["g", "v"]}], log=dict(LOGGED), **sections)
+
+
+PANEL = {"series": [{"choice": "a", "x": "time", "y": "t"}]}
+
 # (label, document, whether `flotilla check` can load it on its own)
 VALID = [
     ("minimal diagram", {"blocks": []}, True),
@@ -149,6 +178,123 @@ VALID = [
                               "choices": {"one": {}, "two": {"description": "also empty"}}}},
     }, True),
     ("the subsystem file", SUBSYSTEM, False),
+    ("metrics and figures", {
+        **logged(
+            metrics={
+                "t_final": {"op": "final", "column": "t", "description": "the last time"},
+                "y_max": {"op": "max", "column": "y"},
+                "y_min_late": {"op": "min", "column": "y", "from": "=T", "to": 1},
+                "v_max_abs": {"op": "max_abs", "column": ["v[0]", "v[1]"],
+                              "description": "one value per column of the group"},
+                "means": {"op": "mean", "columns": ["t", "y", ["v[0]", "v[1]"]],
+                          "labels": ["t", "y", "v"]},
+                "rms_last": {"op": "rms", "column": "y", "last": "=T"},
+                "tv": {"op": "total_variation", "columns": [["v[0]", "v[1]"], "t"]},
+                "error": {"op": "rms_error", "column": ["y", "t"]},
+                "errors": {"op": "rms_error", "columns": [["y", "t"], ["v[0]", "t"]],
+                           "labels": ["y", "v0"], "last": 0},
+                "norm": {"op": "=norm_op", "columns": [["v[0]", "v[1]"]]},
+            },
+            figures={
+                "gain": [
+                    {"name": "fig-1_time", "title": "Signals", "size": [800, "=400*2"],
+                     "layout": [2, 1], "description": "two panels",
+                     "panels": [
+                         {"title": "t and y", "xlabel": "t [s]", "ylabel": "=ylabel",
+                          "xrange": [0, "=2*T"], "yrange": [-3, 3], "key": "left top",
+                          "choice": "low",
+                          "series": [{"x": "time", "y": "t"},
+                                     {"x": "time", "y": "y", "choice": "high",
+                                      "title": "y", "style": "dashed", "width": 2,
+                                      "offset": "=T"}]},
+                         {"aspect": "equal", "key": "off",
+                          "series": [{"choice": "low", "x": "v[0]", "y": "v[1]",
+                                      "style": "points"}]}]},
+                ],
+                "other": [],
+            }),
+        "parameters": {"T": 0.5, "norm_op": "rms_norm", "ylabel": "y [1]"},
+        "variants": {"gain": {"default": "low", "choices": {"low": {}, "high": {}}}},
+        "solver": {"t_final": 1, "output_interval": 0.25},
+    }, True),
+    ("$include and field access", {
+        "parameters": {"data": {"$include": "data.json"}, "K": "=data.K",
+                       "last": "=data.window.last"},
+        "blocks": [
+            {"name": "c", "type": "Clock"},
+            {"name": "src", "type": "Constant", "params": {"value": [1, "=data.gain"]}},
+            {"name": "g", "type": "Gain", "params": {"gain": {"$include": "K.json"}}},
+            {"name": "h", "type": "Gain", "params": {"gain": "=K[1][1] * data.gain", "width": 2}},
+        ],
+        "connections": [{"from": "src", "to": "g"}, {"from": "g", "to": "h"}],
+        "log": {"y": "h.y[0]", "t": "c"},
+        "solver": {"t_final": "=data.gain"},
+        "metrics": {"peak": {"$include": "metric.json"},
+                    "late": {"op": "mean", "column": "t", "last": "=last"}},
+    }, True),
+    ("marine, control and neural blocks with a vessel model", {
+        "parameters": {"model": {"$include": "model.json"}, "P": [[0, 0, 0], [1, "=-1/2", 0]]},
+        "blocks": [
+            {"name": "leader", "type": "LeaderTrajectory", "params": {"radius": 4, "rate": -0.1}},
+            {"name": "zero", "type": "Constant", "params": {"value": [0, 0, 0]}},
+            {"name": "disturbance", "type": "GaussMarkov",
+             "params": {"time_constant": 10, "initial_condition": [0.1, 0, "=1/10"]}},
+            {"name": "kinetics", "type": "Kinetics3Dof",
+             "params": {"model": "=model", "initial_condition": 0}},
+            {"name": "kinetics2", "type": "Kinetics3Dof",
+             "params": {"model": {"M": "=model.M",
+                                  "coriolis": {"m11": "=model.coriolis.m11", "m22": 33.8,
+                                               "m23": "=model.M[1][2]"},
+                                  "damping": "=model.damping"}}},
+            {"name": "kinetics3", "type": "Kinetics3Dof",
+             "params": {"model": {"$include": "model.json"}, "initial_condition": [0.1, 0, 0]}},
+            {"name": "kinematics", "type": "Kinematics3Dof",
+             "params": {"initial_condition": [1, "=-1/2", 0]}},
+            {"name": "pair", "type": "Mux", "params": {"widths": [3, 3]}},
+            {"name": "metrics", "type": "FormationMetrics", "params": {"offsets": "=P"}},
+            {"name": "f_norm", "type": "Norm", "params": {"width": 3}},
+            {"name": "surface", "type": "SurfaceError",
+             "params": {"a": [], "a0": 1, "offset": "=P[1]"}},
+            {"name": "surface2", "type": "SurfaceError",
+             "params": {"a": [1], "a0": 0, "offset": [0, 0, 0], "neighbor_offsets": ["=P[1]"]}},
+            {"name": "feedforward", "type": "NeighborFeedforward", "params": {"a": [], "a0": 1}},
+            {"name": "virtual", "type": "VirtualLaw", "params": {"k1": 2, "a_d": 1}},
+            {"name": "filter", "type": "DscFilter", "params": {"gamma": 0.02}},
+            {"name": "basis", "type": "RadialBasis",
+             "params": {"dimension": 3, "grid": [-1, 0, 1], "width": 1, "bias": True}},
+            {"name": "weights", "type": "AdaptiveWeights",
+             "params": {"gamma": 1e4, "leakage": 0.001, "basis_size": "=1 + 3^3", "width": 3}},
+            {"name": "law", "type": "KineticLaw",
+             "params": {"k2": [119, 169, 13.8], "M": "=model.M"}},
+            {"name": "predictor", "type": "StatePredictor",
+             "params": {"M": "=model.M", "h": [516, 676, 55.2], "k2": [119, 169, 13.8]}},
+        ],
+        "connections": [
+            {"from": "zero", "to": ["disturbance.w", "kinetics2.tau", "kinetics2.tau_w",
+                                    "kinetics3.tau", "kinetics3.tau_w"]},
+            {"from": "disturbance.b", "to": "kinetics.tau_w"},
+            {"from": "law.tau", "to": ["kinetics.tau", "predictor.tau"]},
+            {"from": "kinetics.nu", "to": ["kinematics.nu", "basis.x", "law.nu", "predictor.nu"]},
+            {"from": "kinematics.eta", "to": ["kinetics.eta", "kinetics2.eta", "kinetics3.eta",
+                                              "pair.u1", "surface.eta", "surface2.eta",
+                                              "feedforward.eta"]},
+            {"from": "leader.eta0", "to": ["pair.u2", "metrics.eta0", "surface.eta0",
+                                           "surface2.eta0", "surface2.neighbors"]},
+            {"from": "pair.y", "to": "metrics.eta"},
+            {"from": "kinetics.f", "to": "f_norm.u"},
+            {"from": "leader.eta0_dot", "to": "feedforward.eta0_dot"},
+            {"from": "surface.z1", "to": "virtual.z1"},
+            {"from": "feedforward.v", "to": "virtual.feedforward"},
+            {"from": "virtual.alpha", "to": "filter.alpha"},
+            {"from": "filter.nu_r", "to": "law.nu_r"},
+            {"from": "filter.nu_r_dot", "to": "law.nu_r_dot"},
+            {"from": "basis.phi", "to": "weights.phi"},
+            {"from": "weights.estimate", "to": ["law.estimate", "predictor.estimate"]},
+            {"from": "predictor.nu_tilde", "to": "weights.e"},
+        ],
+        "log": {"eF": "metrics.formation_error", "f": "f_norm"},
+        "metrics": {"eF_final": {"op": "final", "column": "eF"}},
+    }, True),
 ]
 
 WRONG = [
@@ -203,6 +349,85 @@ WRONG = [
     ("zero tolerance", diagram(solver={"atol": 0})),
     ("negative output interval", diagram(solver={"output_interval": -0.1})),
     ("non-integer max_steps", diagram(solver={"max_steps": 1.5})),
+    ("$include with another key", diagram(parameters={"d": {"$include": "data.json", "x": 1}})),
+    ("$include of a number", diagram(parameters={"d": {"$include": 3}})),
+    ("$include in a block parameter with another key",
+     diagram({"name": "k", "type": "Constant", "params": {"value": {"$include": "K.json", "a": 1}}})),
+    # New block types.
+    ("Kinetics3Dof without a model", diagram({"name": "k", "type": "Kinetics3Dof"})),
+    ("vessel model without damping",
+     diagram({"name": "k", "type": "Kinetics3Dof",
+              "params": {"model": {"M": MODEL["M"], "coriolis": MODEL["coriolis"]}}})),
+    ("vessel model with an unknown key",
+     diagram({"name": "k", "type": "Kinetics3Dof", "params": {"model": {**MODEL, "mass": 23.8}}})),
+    ("Kinematics3Dof initial condition of two numbers",
+     diagram({"name": "k", "type": "Kinematics3Dof", "params": {"initial_condition": [1, 2]}})),
+    ("KineticLaw with a 2x2 inertia matrix",
+     diagram({"name": "k", "type": "KineticLaw", "params": {"k2": 1, "M": [[1, 0], [0, 1]]}})),
+    ("VirtualLaw with a zero gain",
+     diagram({"name": "v", "type": "VirtualLaw", "params": {"k1": [2, 0, 2], "a_d": 1}})),
+    ("SurfaceError with a neighbour but no neighbor_offsets",
+     diagram({"name": "s", "type": "SurfaceError", "params": {"a": [1], "a0": 0, "offset": 0}})),
+    ("SurfaceError without neighbours but with neighbor_offsets",
+     diagram({"name": "s", "type": "SurfaceError",
+              "params": {"a": [], "a0": 1, "offset": 0, "neighbor_offsets": [[0, 0, 0]]}})),
+    ("FormationMetrics offsets of two columns",
+     diagram({"name": "f", "type": "FormationMetrics", "params": {"offsets": [[0, 0], [1, 0]]}})),
+    ("LeaderTrajectory with a negative radius",
+     diagram({"name": "l", "type": "LeaderTrajectory", "params": {"radius": -1}})),
+    ("RadialBasis of width 0", diagram({"name": "r", "type": "RadialBasis", "params": {"width": 0}})),
+    ("AdaptiveWeights without basis_size",
+     diagram({"name": "w", "type": "AdaptiveWeights", "params": {"gamma": 1, "leakage": 0}})),
+    # metrics
+    ("metrics not an object", logged(metrics=[{"op": "max", "column": "t"}])),
+    ("unknown metric operation", logged(metrics={"m": {"op": "median", "column": "t"}})),
+    ("metric without op", logged(metrics={"m": {"column": "t"}})),
+    ("metric with column and columns", logged(metrics={"m": {"op": "max", "column": "t", "columns": ["t"]}})),
+    ("metric without column or columns", logged(metrics={"m": {"op": "max"}})),
+    ("unknown key in a metric", logged(metrics={"m": {"op": "max", "column": "t", "window": 1}})),
+    ("empty column name", logged(metrics={"m": {"op": "max", "column": ""}})),
+    ("empty columns", logged(metrics={"m": {"op": "max", "columns": []}})),
+    ("empty group of columns", logged(metrics={"m": {"op": "max", "column": []}})),
+    ("rms_error of one column", logged(metrics={"m": {"op": "rms_error", "column": "t"}})),
+    ("rms_error of three columns", logged(metrics={"m": {"op": "rms_error", "columns": [["t", "y", "t"]]}})),
+    ("rms_norm of single columns", logged(metrics={"m": {"op": "rms_norm", "columns": ["t", "y"]}})),
+    ("last with from", logged(metrics={"m": {"op": "max", "column": "t", "last": 1, "from": 0}})),
+    ("negative last", logged(metrics={"m": {"op": "max", "column": "t", "last": -1}})),
+    ("window time as a plain string", logged(metrics={"m": {"op": "max", "column": "t", "to": "1"}})),
+    ("labels without columns", logged(metrics={"m": {"op": "max", "column": "t", "labels": ["t"]}})),
+    ("labels not strings", logged(metrics={"m": {"op": "max", "columns": ["t"], "labels": [1]}})),
+    ("metric description not a string",
+     logged(metrics={"m": {"op": "max", "column": "t", "description": 1}})),
+    # figures
+    ("figures not an object", logged(figures=[{"name": "f", "panels": [PANEL]}])),
+    ("figure list not an array", logged(figures={"v": {"name": "f", "panels": [PANEL]}})),
+    ("figure without name", logged(figures={"v": [{"panels": [PANEL]}]})),
+    ("figure name with a space", logged(figures={"v": [{"name": "my figure", "panels": [PANEL]}]})),
+    ("figure without panels", logged(figures={"v": [{"name": "f"}]})),
+    ("figure with no panel", logged(figures={"v": [{"name": "f", "panels": []}]})),
+    ("unknown key in a figure", logged(figures={"v": [{"name": "f", "panels": [PANEL], "dpi": 96}]})),
+    ("figure size with a zero", logged(figures={"v": [{"name": "f", "size": [0, 700], "panels": [PANEL]}]})),
+    ("figure layout of three numbers",
+     logged(figures={"v": [{"name": "f", "layout": [1, 2, 3], "panels": [PANEL]}]})),
+    ("panel without series", logged(figures={"v": [{"name": "f", "panels": [{"title": "t"}]}]})),
+    ("panel with no series", logged(figures={"v": [{"name": "f", "panels": [{"series": []}]}]})),
+    ("unknown key in a panel",
+     logged(figures={"v": [{"name": "f", "panels": [{**PANEL, "grid": True}]}]})),
+    ("range of one number", logged(figures={"v": [{"name": "f", "panels": [{**PANEL, "xrange": [0]}]}]})),
+    ("range as a plain string", logged(figures={"v": [{"name": "f", "panels": [{**PANEL, "yrange": "0:1"}]}]})),
+    ("series without y",
+     logged(figures={"v": [{"name": "f", "panels": [{"series": [{"choice": "a", "x": "time"}]}]}]})),
+    ("series without a choice",
+     logged(figures={"v": [{"name": "f", "panels": [{"series": [{"x": "time", "y": "t"}]}]}]})),
+    ("unknown series style",
+     logged(figures={"v": [{"name": "f", "panels": [
+         {"choice": "a", "series": [{"x": "time", "y": "t", "style": "dashdot"}]}]}]})),
+    ("series offset as a plain string",
+     logged(figures={"v": [{"name": "f", "panels": [
+         {"choice": "a", "series": [{"x": "time", "y": "t", "offset": "1"}]}]}]})),
+    ("unknown key in a series",
+     logged(figures={"v": [{"name": "f", "panels": [
+         {"choice": "a", "series": [{"x": "time", "y": "t", "color": "red"}]}]}]})),
 ]
 
 
@@ -284,8 +509,9 @@ def check_block_types(schema, binary):
 
 def check_loader_agrees(binary):
     with tempfile.TemporaryDirectory(prefix="flotilla-schema-") as tmp:
-        with open(os.path.join(tmp, "sub.json"), "w") as f:
-            json.dump(SUBSYSTEM, f)
+        for name, content in DATA_FILES.items():
+            with open(os.path.join(tmp, name), "w") as f:
+                json.dump(content, f)
         cases = [(label, doc, True) for label, doc, loadable in VALID if loadable]
         cases += [(label, doc, False) for label, doc in WRONG]
         for i, (label, doc, should_load) in enumerate(cases):
