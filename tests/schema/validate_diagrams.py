@@ -6,7 +6,9 @@ Usage: validate_diagrams.py REPO_ROOT [FLOTILLA_BINARY]
 1. The schema is a valid draft-07 schema.
 2. Every *.json under REPO_ROOT/diagrams (recursively) validates against it.
 3. Documents written here are judged as expected: a few valid ones are accepted and
-   deliberately wrong ones are rejected (so that a schema that accepts anything fails).
+   deliberately wrong ones are rejected (so that a schema that accepts anything fails),
+   for every section (blocks of each library, subsystems, variants, log, solver, metrics,
+   figures, $include); the files they include (DATA_FILES) are written next to them.
 4. With FLOTILLA_BINARY (CTest passes it):
    - the schema's block "type" enum is the set of types `flotilla blocks` prints, and the
      schema's parameters of each type (names, and which are required) are the ones it prints,
@@ -197,7 +199,7 @@ VALID = [
             },
             figures={
                 "gain": [
-                    {"name": "fig-1_time", "title": "Signals", "size": [800, "=400*2"],
+                    {"name": "fig-1_time", "title": "Signals", "size": [800, "=height"],
                      "layout": [2, 1], "description": "two panels",
                      "panels": [
                          {"title": "t and y", "xlabel": "t [s]", "ylabel": "=ylabel",
@@ -213,7 +215,7 @@ VALID = [
                 ],
                 "other": [],
             }),
-        "parameters": {"T": 0.5, "norm_op": "rms_norm", "ylabel": "y [1]"},
+        "parameters": {"T": 0.5, "norm_op": "rms_norm", "ylabel": "y [1]", "height": 600},
         "variants": {"gain": {"default": "low", "choices": {"low": {}, "high": {}}}},
         "solver": {"t_final": 1, "output_interval": 0.25},
     }, True),
@@ -233,7 +235,8 @@ VALID = [
                     "late": {"op": "mean", "column": "t", "last": "=last"}},
     }, True),
     ("marine, control and neural blocks with a vessel model", {
-        "parameters": {"model": {"$include": "model.json"}, "P": [[0, 0, 0], [1, "=-1/2", 0]]},
+        "parameters": {"model": {"$include": "model.json"}, "P2": [1, "=-1/2", 0],
+                       "P": [[0, 0, 0], "=P2"]},
         "blocks": [
             {"name": "leader", "type": "LeaderTrajectory", "params": {"radius": 4, "rate": -0.1}},
             {"name": "zero", "type": "Constant", "params": {"value": [0, 0, 0]}},
@@ -254,9 +257,9 @@ VALID = [
             {"name": "metrics", "type": "FormationMetrics", "params": {"offsets": "=P"}},
             {"name": "f_norm", "type": "Norm", "params": {"width": 3}},
             {"name": "surface", "type": "SurfaceError",
-             "params": {"a": [], "a0": 1, "offset": "=P[1]"}},
+             "params": {"a": [], "a0": 1, "offset": "=P2"}},
             {"name": "surface2", "type": "SurfaceError",
-             "params": {"a": [1], "a0": 0, "offset": [0, 0, 0], "neighbor_offsets": ["=P[1]"]}},
+             "params": {"a": [1], "a0": 0, "offset": [0, 0, 0], "neighbor_offsets": ["=P2"]}},
             {"name": "feedforward", "type": "NeighborFeedforward", "params": {"a": [], "a0": 1}},
             {"name": "virtual", "type": "VirtualLaw", "params": {"k1": 2, "a_d": 1}},
             {"name": "filter", "type": "DscFilter", "params": {"gamma": 0.02}},
