@@ -86,6 +86,11 @@ void validate_figures(const Json& figures, const std::string& where) {
             panel, pat,
             {"title", "xlabel", "ylabel", "xrange", "yrange", "aspect", "key", "choice", "series"},
             "a panel");
+        for (const char* key : {"title", "xlabel", "ylabel", "aspect", "key", "choice"})
+          if (panel.contains(key) &&
+              (!panel[key].is_string() ||
+               panel[key].get<std::string>().find_first_of("\n\r") != std::string::npos))
+            throw DiagramError(pat + "/" + key + ": expected a one-line string");
         check_range(panel, "xrange", pat);
         check_range(panel, "yrange", pat);
         if (!panel.contains("series") || !panel["series"].is_array() || panel["series"].empty())
@@ -98,6 +103,13 @@ void validate_figures(const Json& figures, const std::string& where) {
           require_string(series, "y", sat);
           if (!series.contains("choice") && !panel.contains("choice"))
             throw DiagramError(sat + ": no \"choice\" (the run to plot) here or in its panel");
+          for (const char* key : {"title", "choice"})
+            if (series.contains(key) &&
+                (!series[key].is_string() ||
+                 series[key].get<std::string>().find_first_of("\n\r") != std::string::npos))
+              throw DiagramError(sat + "/" + key + ": expected a one-line string");
+          if (series.contains("width") && !series["width"].is_number())
+            throw DiagramError(sat + "/width: expected a number");
           if (series.contains("offset") && !series["offset"].is_number())
             throw DiagramError(sat + "/offset: expected a number");
           if (series.contains("style")) {
@@ -114,7 +126,8 @@ void validate_figures(const Json& figures, const std::string& where) {
 
 std::vector<std::string> draw_figures(const Json& figures, const std::string& directory,
                                       const std::map<std::string, std::string>& logs) {
-  const fs::path dir = fs::path(directory) / "figures";
+  // Absolute, since gnuplot runs from inside it.
+  const fs::path dir = fs::absolute(fs::path(directory) / "figures");
   fs::create_directories(dir);
   std::vector<std::string> written;
   for (const auto& fig : figures) {

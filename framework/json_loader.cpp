@@ -121,13 +121,19 @@ Json read_json(const std::string& path) {
 // evaluated on demand (expressions may reference other parameters), cycles reported.
 class Scope {
  public:
-  Scope(std::string file, const Json* declared, std::map<std::string, Json> bound)
-      : file_(std::move(file)), declared_(declared), bound_(std::move(bound)) {}
+  // `bound`: values an instance gives (already evaluated in the including file);
+  // `overrides`: values from the command line, expressions over this file's parameters.
+  Scope(std::string file, const Json* declared, std::map<std::string, Json> bound,
+        std::map<std::string, Json> overrides = {})
+      : file_(std::move(file)),
+        declared_(declared),
+        bound_(std::move(bound)),
+        overrides_(std::move(overrides)) {}
 
   Json get(const std::string& name) {
     if (auto it = cache_.find(name); it != cache_.end()) return it->second;
-    if (auto it = bound_.find(name); it != bound_.end()) {
-      // Values from the command line may be expressions over this file's parameters.
+    if (auto it = bound_.find(name); it != bound_.end()) return cache_[name] = it->second;
+    if (auto it = overrides_.find(name); it != overrides_.end()) {
       if (!in_progress_.insert(name).second)
         throw DiagramError(file_ + ": parameter '" + name + "' is defined in terms of itself");
       Json value = resolve(it->second, "/parameters/" + name);
@@ -208,6 +214,7 @@ class Scope {
   std::string file_;
   const Json* declared_;
   std::map<std::string, Json> bound_;
+  std::map<std::string, Json> overrides_;
   std::map<std::string, Json> cache_;
   std::set<std::string> in_progress_;
 };
@@ -259,10 +266,39 @@ class Loader {
         throw DiagramError(path + ": /log/" + column + ": " + e.what());
       }
     }
-    // Metrics read logged columns: each must be one.
+    // Metrics and figures read logged columns: each must be one; figures name variants
+    // of the diagram and their choices.
+    std::set<std::string> logged{"time"};
+    for (const auto& c : resolve_log(out.system, out.log)) logged.insert(c.name);
+    for (const auto& [variant, figures] : out.figures.items()) {
+      std::set<std::string> choices;
+      for (const auto& v : out.variants)
+        if (v.name == variant || v.path == variant)
+          choices.insert(v.choices.begin(), v.choices.end());
+      if (choices.empty())
+        throw DiagramError(path + ": /figures/" + variant + ": the diagram has no variant '" +
+                           variant + "'");
+      for (std::size_t f = 0; f < figures.size(); ++f)
+        for (std::size_t p = 0; p < figures[f]["panels"].size(); ++p) {
+          const Json& panel = figures[f]["panels"][p];
+          for (std::size_t k = 0; k < panel["series"].size(); ++k) {
+            const Json& series = panel["series"][k];
+            const std::string at = path + ": /figures/" + variant + "/" + std::to_string(f) +
+                                   "/panels/" + std::to_string(p) + "/series/" + std::to_string(k);
+            const std::string choice = series.contains("choice")
+                                           ? series["choice"].get<std::string>()
+                                           : panel["choice"].get<std::string>();
+            if (!choices.count(choice))
+              throw DiagramError(at + ": variant '" + variant + "' has no choice '" + choice + "'");
+            for (const char* axis : {"x", "y"})
+              if (!logged.count(series[axis].get<std::string>()))
+                throw DiagramError(at + "/" + axis + ": column '" +
+                                   series[axis].get<std::string>() +
+                                   "' is not logged (add it to \"log\")");
+          }
+        }
+    }
     if (!out.metrics.empty()) {
-      std::set<std::string> logged{"time"};
-      for (const auto& c : resolve_log(out.system, out.log)) logged.insert(c.name);
       for (const auto& m : out.metrics)
         for (const auto& column : metric_columns({m}))
           if (!logged.count(column))
@@ -348,7 +384,9 @@ class Loader {
                              "' must be a letter or '_' followed by letters, digits or '_' (and "
                              "not pi or e, the constants)");
     }
-    Scope scope(file, declared, std::move(bound));
+    // The top-level file's values come from the command line; a subsystem's from its instance.
+    Scope scope = top != nullptr ? Scope(file, declared, {}, std::move(bound))
+                                 : Scope(file, declared, std::move(bound));
 
     if (!root.contains("blocks"))
       throw DiagramError(file + ": /: missing \"blocks\" (an array of blocks)");

@@ -72,18 +72,19 @@ RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& s
     CsvSink sink((fs::path(directory) / "signals.csv").string());
     result = simulator.run(columns, sink, options);
   }
-  if (result.status == RunResult::Status::kCompleted && !diagram.metrics.empty()) {
-    const std::string metrics_path = (fs::path(directory) / "metrics.json").string();
-    const Json metrics = compute_metrics(
-        diagram.metrics, read_csv_table((fs::path(directory) / "signals.csv").string()));
-    std::ofstream out(metrics_path, std::ios::binary | std::ios::trunc);
-    out << metrics.dump(2) << "\n";
-    if (!out) throw Error("cannot write '" + metrics_path + "'");
-  }
   const std::string report_path = (fs::path(directory) / "run.json").string();
   std::ofstream out(report_path, std::ios::binary | std::ios::trunc);
   out << run_report(diagram, settings, result).dump(2) << "\n";
   if (!out) throw Error("cannot write '" + report_path + "'");
+  out.close();
+  if (result.status == RunResult::Status::kCompleted && !diagram.metrics.empty()) {
+    const std::string metrics_path = (fs::path(directory) / "metrics.json").string();
+    const Json metrics = compute_metrics(
+        diagram.metrics, read_csv_table((fs::path(directory) / "signals.csv").string()));
+    std::ofstream metrics_out(metrics_path, std::ios::binary | std::ios::trunc);
+    metrics_out << metrics.dump(2) << "\n";
+    if (!metrics_out) throw Error("cannot write '" + metrics_path + "'");
+  }
   return result;
 }
 

@@ -213,7 +213,6 @@ VALID = [
                           "series": [{"choice": "low", "x": "v[0]", "y": "v[1]",
                                       "style": "points"}]}]},
                 ],
-                "other": [],
             }),
         "parameters": {"T": 0.5, "norm_op": "rms_norm", "ylabel": "y [1]", "height": 600},
         "variants": {"gain": {"default": "low", "choices": {"low": {}, "high": {}}}},
