@@ -60,6 +60,27 @@ Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const Run
   return report;
 }
 
+namespace {
+
+void move_into_place(const fs::path& from, const fs::path& to) {
+  std::error_code ec;
+  fs::rename(from, to, ec);
+  if (ec)
+    throw Error("cannot move '" + from.string() + "' to '" + to.string() + "': " + ec.message());
+}
+
+void write_json_file(const fs::path& path, const Json& value) {
+  const fs::path partial = path.string() + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out << value.dump(2) << "\n";
+    if (!out) throw Error("cannot write '" + partial.string() + "'");
+  }
+  move_into_place(partial, path);
+}
+
+}  // namespace
+
 RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& settings,
                            const std::string& directory, const RunOptions& options) {
   std::error_code ec;
@@ -67,24 +88,22 @@ RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& s
   if (ec) throw Error("cannot create output directory '" + directory + "': " + ec.message());
   const std::vector<LogColumn> columns = resolve_log(diagram.system, diagram.log);
   Simulator simulator(diagram.system, settings);
+  // Every file is written under a temporary name and moved into place when complete, so
+  // that a reader never sees half a file (a failed or interrupted run's log is complete
+  // up to where the run stopped).
+  const fs::path dir(directory);
+  for (const char* stale : {"signals.csv", "run.json", "metrics.json"}) fs::remove(dir / stale, ec);
   RunResult result;
   {
-    CsvSink sink((fs::path(directory) / "signals.csv").string());
+    CsvSink sink((dir / "signals.csv.partial").string());
     result = simulator.run(columns, sink, options);
   }
-  const std::string report_path = (fs::path(directory) / "run.json").string();
-  std::ofstream out(report_path, std::ios::binary | std::ios::trunc);
-  out << run_report(diagram, settings, result).dump(2) << "\n";
-  if (!out) throw Error("cannot write '" + report_path + "'");
-  out.close();
-  if (result.status == RunResult::Status::kCompleted && !diagram.metrics.empty()) {
-    const std::string metrics_path = (fs::path(directory) / "metrics.json").string();
-    const Json metrics = compute_metrics(
-        diagram.metrics, read_csv_table((fs::path(directory) / "signals.csv").string()));
-    std::ofstream metrics_out(metrics_path, std::ios::binary | std::ios::trunc);
-    metrics_out << metrics.dump(2) << "\n";
-    if (!metrics_out) throw Error("cannot write '" + metrics_path + "'");
-  }
+  move_into_place(dir / "signals.csv.partial", dir / "signals.csv");
+  write_json_file(dir / "run.json", run_report(diagram, settings, result));
+  if (result.status == RunResult::Status::kCompleted && !diagram.metrics.empty())
+    write_json_file(
+        dir / "metrics.json",
+        compute_metrics(diagram.metrics, read_csv_table((dir / "signals.csv").string())));
   return result;
 }
 
