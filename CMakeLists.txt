@@ -11,6 +11,20 @@ endif()
 
 option(FLOTILLA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLOTILLA_WERROR "Treat warnings as errors" OFF)
+option(FLOTILLA_BUILD_FUZZER "Build the libFuzzer target flotilla_fuzz_loader (Clang only)" OFF)
+
+# The fuzzer (tests/fuzz/): every target is instrumented for coverage and ASan/UBSan, and
+# UBSan findings abort so that libFuzzer reports them. Only with FLOTILLA_BUILD_FUZZER.
+if(FLOTILLA_BUILD_FUZZER)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                        -fno-omit-frame-pointer)
+    add_link_options(-fsanitize=address,undefined)
+  else()
+    message(WARNING "FLOTILLA_BUILD_FUZZER needs Clang (configure with CXX=clang++): "
+                    "flotilla_fuzz_loader is not built")
+  endif()
+endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -65,4 +79,8 @@ target_link_libraries(flotilla PRIVATE flotilla_blocks flotilla_framework CLI11:
 if(FLOTILLA_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(FLOTILLA_BUILD_FUZZER AND CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_subdirectory(tests/fuzz)
 endif()

@@ -133,7 +133,10 @@ std::vector<MetricSpec> parse_metrics(const Json& section, const std::string& wh
   if (!section.is_object())
     throw DiagramError(where + ": expected an object {name: {\"op\": ..., \"column\": ...}}");
   std::vector<MetricSpec> out;
-  for (const auto& [name, spec] : section.items()) {
+  for (const auto& item : section.items()) {
+    // Named variables, not a structured binding: Clang 14 cannot capture those in lambdas.
+    const std::string name = item.key();
+    const Json& spec = item.value();
     const std::string at = where + "/" + name;
     if (!spec.is_object()) throw DiagramError(at + ": expected an object {\"op\", \"column\"}");
     for (const auto& [k, v] : spec.items())
