@@ -8,8 +8,9 @@
 // input file <tmp>/diagrams/fuzz/fuzz_input.json:
 //   subsystems/vessel.json, subsystems/mass_spring_damper_plant.json   -> diagrams/fuzz/subsystems/
 //   ../../models/cybership2.json (and, from subsystems/, ../../../models/) -> <tmp>/models/
-//   ../parts/*.json, ../subsystems/*.json (tests/data/bad)            -> diagrams/parts, diagrams/subsystems
-//   parts/integrating_lag.json (tests/data/good)                      -> diagrams/fuzz/parts/
+//   ../parts/*.json, ../subsystems/*.json (tests/data/bad)            -> diagrams/parts,
+//   diagrams/subsystems parts/integrating_lag.json (tests/data/good)                      ->
+//   diagrams/fuzz/parts/
 //
 // FLOTILLA_SOURCE_DIR is the repository root (set by tests/fuzz/CMakeLists.txt; the
 // environment variable FLOTILLA_SOURCE_DIR overrides it).
@@ -43,8 +44,7 @@ void copy_tree(const fs::path& from, const fs::path& to) {
   std::error_code ec;
   if (!fs::is_directory(from, ec)) return;
   fs::create_directories(to);
-  fs::copy(from, to,
-           fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
+  fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing, ec);
   if (ec) {
     std::fprintf(stderr, "fuzz: cannot copy %s to %s: %s\n", from.c_str(), to.c_str(),
                  ec.message().c_str());
