@@ -1,6 +1,7 @@
 #include "framework/diagram_builder.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <functional>
 #include <queue>
 #include <unordered_map>
@@ -278,6 +279,19 @@ System DiagramBuilder::build() && {
     return leaf_driver(driver[id.entry][0]);
   };
 
+  // The buffers are laid out with int offsets: refuse sizes that would overflow them or
+  // exhaust memory (2^27 doubles, 1 GiB, per buffer), before allocating anything.
+  constexpr std::int64_t kMaxValues = std::int64_t{1} << 27;
+  std::int64_t signal_values = 0, state_values = 0;
+  for (const auto& e : entries_) {
+    if (e.is_port) continue;
+    for (const auto& p : e.block->output_ports()) signal_values += p.width;
+    state_values += e.block->continuous_state_size() + e.block->discrete_state_size();
+  }
+  if (signal_values > kMaxValues || state_values > kMaxValues)
+    throw DiagramError("the diagram needs " + std::to_string(signal_values) +
+                       " signal values and " + std::to_string(state_values) + " states; at most " +
+                       std::to_string(kMaxValues) + " of each fit in memory");
   System system;
   std::vector<int> system_index(static_cast<std::size_t>(n), -1);
   for (int i = 0; i < n; ++i) {

@@ -7,6 +7,12 @@
 namespace flotilla::error_tests {
 namespace {
 
+TEST(ErrorsBlocks, ASizeThatWouldExhaustMemoryIsRefusedBeforeAllocating) {
+  // 200 inputs of 10^6 values: 2e8 doubles (1.6 GB) of signals.
+  const auto path = bad("blocks/size_exhausts_memory.json");
+  EXPECT_TRUE(Mentions(load_error(path), {path, "201000000 signal values", "at most 134217728"}));
+}
+
 TEST(ErrorsBlocks, UnknownTypeListsTheKnownTypes) {
   const auto path = bad("blocks/unknown_type.json");
   EXPECT_TRUE(
