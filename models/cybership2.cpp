@@ -10,15 +10,6 @@
 
 namespace flotilla::models {
 
-Eigen::Matrix3d rotation(double psi) {
-  // R(psi) of (1).
-  const double c = std::cos(psi);
-  const double s = std::sin(psi);
-  Eigen::Matrix3d R;
-  R << c, -s, 0.0, s, c, 0.0, 0.0, 0.0, 1.0;
-  return R;
-}
-
 Eigen::Matrix3d VesselModel::coriolis(const Eigen::Vector3d& nu) const {
   // C(nu) of (2): rigid-body and added-mass Coriolis and centripetal terms, as printed.
   const double c13 = -m22 * nu[1] - m23 * nu[2];

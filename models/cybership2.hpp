@@ -18,10 +18,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-namespace flotilla::models {
+#include "models/rotation.hpp"
 
-// R(psi) of (1): the rotation from body-fixed to earth-fixed coordinates.
-Eigen::Matrix3d rotation(double psi);
+namespace flotilla::models {
 
 // The three coefficients of one damping entry, a + b x + c y (x, y as documented above).
 struct DampingTriple {

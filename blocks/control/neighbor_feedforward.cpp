@@ -3,8 +3,8 @@
 #include <utility>
 
 #include "blocks/control/control_params.hpp"
-#include "blocks/control/rotation.hpp"
 #include "framework/registry.hpp"
+#include "models/rotation.hpp"
 
 namespace flotilla::blocks {
 
@@ -34,9 +34,9 @@ void NeighborFeedforward::outputs(const Context& ctx) const {
     const ConstVectorMap etas = ctx.input(kNeighborEtas);
     const ConstVectorMap nus = ctx.input(kNeighborNus);
     for (Eigen::Index j = 0; j < a_.size(); ++j)
-      sum.noalias() += a_[j] * (control::rotation(etas[3 * j + 2]) * nus.segment<3>(3 * j));
+      sum.noalias() += a_[j] * (models::rotation(etas[3 * j + 2]) * nus.segment<3>(3 * j));
   }
-  ctx.output(0).noalias() = control::rotation(ctx.input(kEta)[2]).transpose() * sum;
+  ctx.output(0).noalias() = models::rotation(ctx.input(kEta)[2]).transpose() * sum;
 }
 
 // clang-format off

@@ -4,8 +4,8 @@
 #include <utility>
 
 #include "blocks/control/control_params.hpp"
-#include "blocks/control/rotation.hpp"
 #include "framework/registry.hpp"
+#include "models/rotation.hpp"
 
 namespace flotilla::blocks {
 
@@ -42,7 +42,7 @@ void SurfaceError::outputs(const Context& ctx) const {
     for (Eigen::Index j = 0; j < a_.size(); ++j)
       sum += a_[j] * (eta - offset_ - neighbors.segment<3>(3 * j) + neighbor_offsets_.col(j));
   }
-  ctx.output(0).noalias() = control::rotation(eta[2]).transpose() * sum;  // R_i^T {...}, (6)
+  ctx.output(0).noalias() = models::rotation(eta[2]).transpose() * sum;  // R_i^T {...}, (6)
 }
 
 // clang-format off

@@ -9,7 +9,7 @@ namespace flotilla::blocks {
 //
 //   z_i1 = R_i^T { sum_j a_ij (eta_i - P_i - eta_j + P_j) + a_i0 (eta_i - P_i - eta_0) },
 //
-// over the m neighbours j with a_ij != 0, R_i = R(psi_i) (blocks/control/rotation.hpp).
+// over the m neighbours j with a_ij != 0, R_i = R(psi_i) (models/rotation.hpp).
 // Inputs: "eta" (3, eta_i), "neighbors" (3m, eta_j stacked in the order of the weights;
 // absent when m = 0) and "eta0" (3, the leader's pose). Output "z1" (3, direct feedthrough).
 class SurfaceError final : public Block {

@@ -13,11 +13,11 @@
 #include "blocks/control/dsc_filter.hpp"
 #include "blocks/control/kinetic_law.hpp"
 #include "blocks/control/neighbor_feedforward.hpp"
-#include "blocks/control/rotation.hpp"
 #include "blocks/control/state_predictor.hpp"
 #include "blocks/control/surface_error.hpp"
 #include "blocks/control/virtual_law.hpp"
 #include "framework/testing/block_harness.hpp"
+#include "models/rotation.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
 namespace flotilla {
@@ -80,7 +80,7 @@ Eigen::Matrix3d inertia() {
 }
 
 TEST(Rotation, MatchesTheKinematics) {
-  const Eigen::Matrix3d R = blocks::control::rotation(0.7);
+  const Eigen::Matrix3d R = models::rotation(0.7);
   const Vector3d v(0.4, -1.3, 0.25);
   expect_near(R * v, rotate(0.7, v), 1e-15);
   expect_near(R.transpose() * v, rotate_back(0.7, v), 1e-15);
