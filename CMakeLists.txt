@@ -70,11 +70,24 @@ if(TARGET flotilla_models)
   target_link_libraries(flotilla_blocks PUBLIC flotilla_models)
 endif()
 
+# Diagram generators (formations of N vessels), used by the command line and the benchmark.
+file(GLOB FLOTILLA_GENERATOR_SOURCES CONFIGURE_DEPENDS generators/*.cpp)
+if(FLOTILLA_GENERATOR_SOURCES)
+  add_library(flotilla_generators STATIC ${FLOTILLA_GENERATOR_SOURCES})
+  target_link_libraries(flotilla_generators PUBLIC flotilla_framework PRIVATE flotilla_warnings)
+endif()
+
 # The command line.
 file(GLOB FLOTILLA_APP_SOURCES CONFIGURE_DEPENDS apps/flotilla/*.cpp)
 add_executable(flotilla ${FLOTILLA_APP_SOURCES})
 target_link_libraries(flotilla PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
                       flotilla_warnings)
+if(TARGET flotilla_generators)
+  target_link_libraries(flotilla PRIVATE flotilla_generators)
+endif()
+
+# The hand-fused baseline of the five-vessel formation and the benchmark program (bench/).
+add_subdirectory(bench)
 
 if(FLOTILLA_BUILD_TESTS)
   enable_testing()

@@ -11,6 +11,11 @@ target_include_directories(flotilla_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(flotilla_tests PRIVATE
   FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   FLOTILLA_BINARY="$<TARGET_FILE:flotilla>")
+foreach(optional_library flotilla_generators flotilla_baseline)
+  if(TARGET ${optional_library})
+    target_link_libraries(flotilla_tests PRIVATE ${optional_library})
+  endif()
+endforeach()
 add_dependencies(flotilla_tests flotilla)
 gtest_discover_tests(flotilla_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
@@ -36,6 +41,8 @@ if(FLOTILLA_CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/blocks/*.cpp ${PROJECT_SOURCE_DIR}/blocks/*.hpp
        ${PROJECT_SOURCE_DIR}/models/*.cpp ${PROJECT_SOURCE_DIR}/models/*.hpp
        ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
+       ${PROJECT_SOURCE_DIR}/generators/*.cpp ${PROJECT_SOURCE_DIR}/generators/*.hpp
+       ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
   add_test(NAME style.clang_format
            COMMAND ${FLOTILLA_CLANG_FORMAT} --dry-run --Werror ${FLOTILLA_FORMATTED_SOURCES})

@@ -1,0 +1,21 @@
+# The hand-fused baseline: the five-vessel PNDSC formation's right-hand side written as one
+# C++ function (no blocks, no diagram), integrated by CVODE with Flotilla's settings.
+file(GLOB FLOTILLA_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baseline/*.cpp)
+if(FLOTILLA_BASELINE_SOURCES)
+  add_library(flotilla_baseline STATIC ${FLOTILLA_BASELINE_SOURCES})
+  target_link_libraries(flotilla_baseline PUBLIC flotilla_framework flotilla_models
+                        PRIVATE flotilla_warnings)
+endif()
+
+# The benchmark program: diagram against baseline, and formations of N vessels.
+file(GLOB FLOTILLA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(FLOTILLA_BENCH_SOURCES)
+  add_executable(flotilla_bench ${FLOTILLA_BENCH_SOURCES})
+  target_link_libraries(flotilla_bench PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
+                        flotilla_warnings)
+  foreach(optional_library flotilla_generators flotilla_baseline)
+    if(TARGET ${optional_library})
+      target_link_libraries(flotilla_bench PRIVATE ${optional_library})
+    endif()
+  endforeach()
+endif()
