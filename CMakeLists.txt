@@ -50,7 +50,8 @@ target_link_libraries(flotilla_framework
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
          SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunlinsolspgmr_shared
-         SUNDIALS::sunmatrixdense_shared SUNDIALS::sunnonlinsolfixedpoint_shared
+         SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixdense_shared
+         SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunnonlinsolfixedpoint_shared
   PRIVATE flotilla_warnings)
 
 # Physical models, independent of the engine.

@@ -32,6 +32,15 @@ struct InputPort {
   int width = 1;
 };
 
+// Which of a block's own continuous states each of its state derivatives reads: the
+// block-local part of the Jacobian's sparsity pattern (the inputs' part comes from the
+// wiring). Declaring less than the block reads makes the sparse solver's Jacobian wrong.
+enum class StateCoupling {
+  kDense,     // derivative i may read every state of the block (the default)
+  kDiagonal,  // derivative i reads state i only (e.g. x_dot = -x / T + u, element-wise)
+  kNone,      // the derivatives read no state of the block (x_dot = g(u): integrators)
+};
+
 struct OutputPort {
   std::string name;
   int width = 1;
@@ -54,6 +63,7 @@ class Block {
   bool is_discrete() const { return sample_time_.has_value(); }
   // True when initial_conditions() reads the inputs (e.g. a filter that starts at its input).
   bool initial_state_from_inputs() const { return initial_state_from_inputs_; }
+  StateCoupling state_coupling() const { return state_coupling_; }
 
   // Index of a port by name, or -1.
   int input_index(const std::string& name) const;
@@ -82,6 +92,7 @@ class Block {
   void declare_continuous_state(int size) { continuous_states_ = size; }
   void declare_discrete_state(int size, SampleTime sample_time);
   void declare_initial_state_from_inputs() { initial_state_from_inputs_ = true; }
+  void declare_state_coupling(StateCoupling coupling) { state_coupling_ = coupling; }
 
  private:
   std::vector<InputPort> inputs_;
@@ -90,6 +101,7 @@ class Block {
   int discrete_states_ = 0;
   std::optional<SampleTime> sample_time_;
   bool initial_state_from_inputs_ = false;
+  StateCoupling state_coupling_ = StateCoupling::kDense;
   bool outputs_per_port_ = false;
 };
 

@@ -3,6 +3,7 @@
 #include <memory>
 #include <span>
 
+#include "framework/jacobian_pattern.hpp"
 #include "framework/run_stats.hpp"
 #include "framework/solver_settings.hpp"
 
@@ -14,7 +15,15 @@ class OdeSystem {
  public:
   virtual ~OdeSystem() = default;
   virtual int rhs(double t, const double* x, double* xdot) = 0;
+  // The sparsity pattern of d(xdot)/dx, for the sparse direct solver; nullptr when the
+  // system cannot say (the sparse solver then refuses to start).
+  virtual const SparsityPattern* jacobian_pattern() { return nullptr; }
 };
+
+// The linear solver `settings` asks for, with kAutomatic resolved for a system of `size`
+// states whose Jacobian has `pattern` (nullptr: unknown): see solver_settings.hpp.
+LinearSolver resolve_linear_solver(const SolverSettings& settings, int size,
+                                   const SparsityPattern* pattern);
 
 class Integrator {
  public:

@@ -23,7 +23,10 @@ Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const Run
   report["statistics"] = {
       {"steps", st.steps},
       {"rhs_evaluations", st.rhs_evaluations},
+      {"linear_solver", st.linear_solver},
       {"jacobian_evaluations", st.jacobian_evaluations},
+      {"jacobian_nonzeros", st.jacobian_nonzeros},
+      {"jacobian_column_groups", st.jacobian_column_groups},
       {"linear_setups", st.linear_setups},
       {"linear_iterations", st.linear_iterations},
       {"jacobian_vector_products", st.jacobian_vector_products},

@@ -6,8 +6,11 @@ namespace flotilla {
 
 struct RunStats {
   long steps = 0;
-  long rhs_evaluations = 0;       // right-hand-side calls by the integrator
-  long jacobian_evaluations = 0;  // dense: difference-quotient Jacobians
+  long rhs_evaluations = 0;         // right-hand-side calls by the integrator
+  std::string linear_solver;        // the one used ("dense", "klu", "krylov", "none"; "" for rk4)
+  long jacobian_evaluations = 0;    // dense and klu: difference-quotient Jacobians
+  long jacobian_nonzeros = 0;       // klu: entries of the sparsity pattern
+  long jacobian_column_groups = 0;  // klu: right-hand sides per Jacobian
   long linear_setups = 0;
   long linear_iterations = 0;         // Krylov: GMRES iterations
   long jacobian_vector_products = 0;  // Krylov: Jv products

@@ -45,6 +45,55 @@ bool same_time(double a, double b) {
   return std::fabs(a - b) <= 1e-12 * std::max({1.0, std::fabs(a), std::fabs(b)});
 }
 
+// The steps of `steps` (continuous blocks, in execution order) whose outputs some state
+// derivative reads, directly or through other outputs: walking backwards from the inputs
+// of the blocks with state, a step is kept when one of its ports is read, and then the
+// inputs it feeds through are read too. A step that computes all its block's ports reads
+// the inputs of every port.
+std::vector<OutputStep> derivative_steps(const System& system,
+                                         const std::vector<OutputStep>& steps) {
+  const auto& blocks = system.blocks();
+  struct Port {
+    int block = -1;
+    int port = -1;
+  };
+  std::vector<Port> owner(static_cast<std::size_t>(system.signal_size()));
+  std::vector<std::vector<char>> read(blocks.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const auto& outs = blocks[b].block->output_ports();
+    read[b].assign(outs.size(), 0);
+    for (std::size_t p = 0; p < outs.size(); ++p)
+      for (int k = 0; k < outs[p].width; ++k)
+        owner[blocks[b].output_offsets[p] + k] = {static_cast<int>(b), static_cast<int>(p)};
+  }
+  auto mark_input = [&](int b, int i) {
+    const SystemBlock& sb = blocks[b];
+    for (int k = 0; k < sb.block->input_ports()[i].width; ++k) {
+      const Port& o = owner[sb.input_offsets[i] + k];
+      if (o.block >= 0) read[o.block][o.port] = 1;
+    }
+  };
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    if (blocks[b].block->continuous_state_size() > 0)
+      for (std::size_t i = 0; i < blocks[b].input_offsets.size(); ++i)
+        mark_input(static_cast<int>(b), static_cast<int>(i));
+  std::vector<OutputStep> kept;
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    const Block& block = *blocks[it->block].block;
+    const int ports = static_cast<int>(block.output_ports().size());
+    const int first = it->port >= 0 ? it->port : 0;
+    const int last = it->port >= 0 ? it->port + 1 : ports;
+    bool is_read = false;
+    for (int p = first; p < last; ++p) is_read = is_read || read[it->block][p] != 0;
+    if (!is_read) continue;
+    kept.push_back(*it);
+    for (int p = first; p < last; ++p)
+      for (int i : block.output_ports()[p].feedthrough_inputs) mark_input(it->block, i);
+  }
+  std::reverse(kept.begin(), kept.end());
+  return kept;
+}
+
 }  // namespace
 
 Simulator::Simulator(const System& system, SolverSettings settings)
@@ -83,6 +132,12 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   }
   for (const OutputStep& step : system_.execution_order())
     if (!blocks[step.block].block->is_discrete()) continuous_steps_.push_back(step);
+  rhs_steps_ = derivative_steps(system_, continuous_steps_);
+}
+
+const SparsityPattern* Simulator::jacobian_pattern() {
+  if (!pattern_) pattern_ = flotilla::jacobian_pattern(system_);
+  return &*pattern_;
 }
 
 void Simulator::compute_outputs(const std::vector<OutputStep>& steps, bool at_hit) {
@@ -109,7 +164,7 @@ int Simulator::rhs(double t, const double* x, double* xdot) {
   shared_.time = t;
   shared_.continuous_state = x;
   const auto& blocks = system_.blocks();
-  for (const OutputStep& step : continuous_steps_) {
+  for (const OutputStep& step : rhs_steps_) {
     const Block& block = *blocks[step.block].block;
     if (step.port < 0)
       block.outputs(contexts_[step.block]);

@@ -12,10 +12,13 @@
 //  3. at a sample hit: outputs of continuous blocks and of the discrete blocks that
 //     hit, then their updates, then the integrator is re-initialised.
 //
-// The right-hand side runs the sorted outputs of the continuous blocks, then their
-// derivatives, through precomputed contexts: no allocation, no look-up by name.
+// The right-hand side runs the sorted outputs of the continuous blocks that some state
+// derivative reads (directly or through other outputs), then the derivatives, through
+// precomputed contexts: no allocation, no look-up by name. Outputs that feed only logs,
+// sinks or discrete blocks are computed at output times and sample hits.
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -69,6 +72,9 @@ class Simulator final : private OdeSystem {
   // benchmarks (discrete outputs hold what the last run or initialisation left).
   int evaluate_rhs(double t, const double* x, double* xdot) { return rhs(t, x, xdot); }
 
+  // The sparsity pattern of d(xdot)/dx from the diagram's structure (computed once).
+  const SparsityPattern* jacobian_pattern() override;
+
   const SolverSettings& settings() const { return settings_; }
   // The values after the run (or the failure): for tests.
   const std::vector<double>& signals() const { return signals_; }
@@ -92,7 +98,9 @@ class Simulator final : private OdeSystem {
   std::vector<std::vector<Slice>> input_slices_;
   std::vector<std::vector<Slice>> output_slices_;
   std::vector<Context> contexts_;
-  std::vector<OutputStep> continuous_steps_;      // execution order without discrete blocks
+  std::vector<OutputStep> continuous_steps_;  // execution order without discrete blocks
+  std::vector<OutputStep> rhs_steps_;  // those of them that some derivative reads (see rhs())
+  std::optional<SparsityPattern> pattern_;
   std::vector<int> stateful_blocks_;              // blocks with continuous state
   std::vector<std::vector<int>> blocks_by_rate_;  // discrete blocks by sample time index
   std::vector<char> hitting_;                     // per block: hits at the current event

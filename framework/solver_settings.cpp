@@ -25,6 +25,8 @@ std::string to_string(LinearSolver solver) {
       return "auto";
     case LinearSolver::kDense:
       return "dense";
+    case LinearSolver::kSparse:
+      return "klu";
     case LinearSolver::kKrylov:
       return "krylov";
     case LinearSolver::kNone:
@@ -43,9 +45,11 @@ Method parse_method(const std::string& name) {
 LinearSolver parse_linear_solver(const std::string& name) {
   if (name == "auto") return LinearSolver::kAutomatic;
   if (name == "dense") return LinearSolver::kDense;
+  if (name == "klu") return LinearSolver::kSparse;
   if (name == "krylov") return LinearSolver::kKrylov;
   if (name == "none") return LinearSolver::kNone;
-  throw DiagramError("unknown linear solver '" + name + "' (expected auto, dense, krylov or none)");
+  throw DiagramError("unknown linear solver '" + name +
+                     "' (expected auto, dense, klu, krylov or none)");
 }
 
 void validate(const SolverSettings& s) {

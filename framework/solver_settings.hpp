@@ -13,8 +13,10 @@ enum class Method {
 };
 
 enum class LinearSolver {
-  kAutomatic,  // dense Newton for BDF, fixed-point iteration for Adams
+  kAutomatic,  // Adams: fixed point; BDF: dense for small systems, else sparse (KLU)
   kDense,      // Newton with a dense direct solver and a difference-quotient Jacobian
+  kSparse,     // Newton with KLU (sparse LU) and a Jacobian by grouped differences over the
+               // sparsity pattern that the diagram's wiring gives ("klu" in files)
   kKrylov,     // Newton with matrix-free GMRES (SPGMR), Jacobian-vector products by differences
   kNone,       // fixed-point (functional) iteration, no linear solver
 };
@@ -36,7 +38,7 @@ struct SolverSettings {
 std::string to_string(Method method);
 std::string to_string(LinearSolver solver);
 // Parse the names used in files and on the command line ("bdf", "adams", "rk4";
-// "auto", "dense", "krylov", "none"); throw DiagramError naming the accepted names.
+// "auto", "dense", "klu", "krylov", "none"); throw DiagramError naming the accepted names.
 Method parse_method(const std::string& name);
 LinearSolver parse_linear_solver(const std::string& name);
 // A solver setting out of range; key() is its name in files ("rtol", "t_final", ...).

@@ -27,6 +27,7 @@ DscFilter::DscFilter(double gamma, int width) : inverse_gamma_(checked_inverse(g
   declare_output("nu_r_dot", width, std::vector<int>{kAlpha});
   declare_outputs_per_port();
   declare_continuous_state(width);
+  declare_state_coupling(StateCoupling::kDiagonal);
   declare_initial_state_from_inputs();
 }
 

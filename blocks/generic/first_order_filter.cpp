@@ -15,6 +15,7 @@ FirstOrderFilter::FirstOrderFilter(double time_constant, Eigen::VectorXd initial
   declare_input("u", n);
   declare_output("y", n, false);
   declare_continuous_state(n);
+  declare_state_coupling(StateCoupling::kDiagonal);
 }
 
 FirstOrderFilter::FirstOrderFilter(double time_constant, int width, bool start_at_input)
@@ -25,6 +26,7 @@ FirstOrderFilter::FirstOrderFilter(double time_constant, int width, bool start_a
   declare_input("u", width);
   declare_output("y", width, false);
   declare_continuous_state(width);
+  declare_state_coupling(StateCoupling::kDiagonal);
   if (start_at_input_) declare_initial_state_from_inputs();
 }
 

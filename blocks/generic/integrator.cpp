@@ -11,6 +11,7 @@ Integrator::Integrator(Eigen::VectorXd initial_condition)
   declare_input("u", n);
   declare_output("y", n, false);
   declare_continuous_state(n);
+  declare_state_coupling(StateCoupling::kNone);
 }
 
 void Integrator::outputs(const Context& ctx) const {

@@ -13,6 +13,7 @@ Quadrature::Quadrature(int width) {
   declare_output("integral", 1, false);
   declare_output("norm", 1, false);
   declare_continuous_state(1);
+  declare_state_coupling(StateCoupling::kNone);
 }
 
 void Quadrature::outputs(const Context& ctx) const {

@@ -16,6 +16,7 @@ GaussMarkov::GaussMarkov(double time_constant, Eigen::VectorXd initial_condition
   declare_input("w", n);
   declare_output("b", n, false);
   declare_continuous_state(n);
+  declare_state_coupling(StateCoupling::kDiagonal);
 }
 
 void GaussMarkov::outputs(const Context& ctx) const {

@@ -49,6 +49,7 @@ AdaptiveWeights::AdaptiveWeights(double gamma, double leakage, Eigen::MatrixXd i
   declare_output("rate_norm", 1, std::vector<int>{kPhi, kE});
   declare_outputs_per_port();
   declare_continuous_state(static_cast<int>(s_ * n_));
+  declare_state_coupling(StateCoupling::kDiagonal);  // (20): the leakage -k_W W_hat
 }
 
 AdaptiveWeights::AdaptiveWeights(double gamma, double leakage, int basis_size, int width)

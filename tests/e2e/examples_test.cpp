@@ -39,13 +39,14 @@ double step_response(double t, double m, double c, double k, double force) {
 
 class MassSpringDamper : public ::testing::TestWithParam<std::string> {};
 
-// BDF dense, BDF Krylov and Adams all reproduce the step response to 1e-6 of its scale.
+// BDF dense, BDF Krylov, BDF KLU and Adams all reproduce the step response to 1e-6 of its scale.
 TEST_P(MassSpringDamper, StepResponseMatchesTheClosedForm) {
   LoadedDiagram d = load_diagram(example("mass_spring_damper"));
   SolverSettings s = d.solver;
   const std::string which = GetParam();
   if (which == "adams") s.method = Method::kAdams;
   if (which == "krylov") s.linear_solver = LinearSolver::kKrylov;
+  if (which == "klu") s.linear_solver = LinearSolver::kSparse;
   const Outcome r = run(d, s);
   ASSERT_EQ(r.result.status, RunResult::Status::kCompleted) << r.result.message;
   const auto x = r.sink.column("x");
@@ -59,12 +60,16 @@ TEST_P(MassSpringDamper, StepResponseMatchesTheClosedForm) {
     EXPECT_GT(r.result.stats.jacobian_vector_products, 0);
     EXPECT_EQ(r.result.stats.jacobian_evaluations, 0);
   }
-  if (which == "bdf") {
+  if (which == "bdf" || which == "klu") {
     EXPECT_GT(r.result.stats.jacobian_evaluations, 0);
   }
+  EXPECT_EQ(r.result.stats.linear_solver, which == "bdf"     ? "dense"
+                                          : which == "adams" ? "none"
+                                                             : which);
 }
 
-INSTANTIATE_TEST_SUITE_P(Solvers, MassSpringDamper, ::testing::Values("bdf", "krylov", "adams"));
+INSTANTIATE_TEST_SUITE_P(Solvers, MassSpringDamper,
+                         ::testing::Values("bdf", "krylov", "klu", "adams"));
 
 TEST(MassSpringDamperVariant, SineForceChangesTheResultWithoutEditingTheFile) {
   LoadedDiagram step = load_diagram(example("mass_spring_damper"));
