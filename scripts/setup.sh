@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libsundials-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev libsundials-dev libsuitesparse-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev googletest
   gnuplot-nox python3-jsonschema
 )
