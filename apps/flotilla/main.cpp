@@ -1,4 +1,4 @@
-// flotilla: run, check, list and draw block diagrams.
+// flotilla: run, check, list and draw block diagrams, and write formation diagrams.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -118,6 +118,16 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
   return 0;
 }
 
+int formation_command(const flotilla::cli::FormationOptions& options) {
+  const flotilla::generators::FormationSpec spec = options.spec();
+  flotilla::generators::write_formation(spec, options.vessel_subsystem, options.out);
+  std::cout << "flotilla: wrote " << options.out << ": " << spec.vessels << " vessels, "
+            << to_string(spec.topology) << " graph, " << to_string(spec.layout) << " layout, "
+            << (flotilla::generators::logs_every_vessel(spec) ? "every vessel" : "a summary")
+            << " logged\n";
+  return 0;
+}
+
 int blocks_command(const std::string& only) {
   const auto& registry = flotilla::Registry::global();
   bool found = false;
@@ -186,6 +196,11 @@ int main(int argc, char** argv) {
   graph_diagram.add_to(*graph);
   graph->add_option("-o,--output", dot_path, "DOT file (default: standard output)");
 
+  flotilla::cli::FormationOptions formation_options;
+  auto* formation = app.add_subcommand(
+      "formation", "write a formation diagram of N vessels (docs/formations.md)");
+  formation_options.add_to(*formation);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -203,6 +218,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     if (*blocks) return blocks_command(only_type);
+    if (*formation) return formation_command(formation_options);
     if (*graph) {
       const auto diagram =
           flotilla::load_diagram(graph_diagram.diagram, graph_diagram.load_options());

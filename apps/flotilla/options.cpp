@@ -51,8 +51,8 @@ void SolverOverrides::add_to(CLI::App& app) {
   app.add_option("--solver", method, "integration method: bdf, adams or rk4")
       ->check(CLI::IsMember({"bdf", "adams", "rk4"}));
   app.add_option("--linear-solver", linear_solver,
-                 "Newton linear solver: auto, dense, krylov, none")
-      ->check(CLI::IsMember({"auto", "dense", "krylov", "none"}));
+                 "Newton linear solver: auto, dense, klu, krylov, none")
+      ->check(CLI::IsMember({"auto", "dense", "klu", "krylov", "none"}));
   app.add_option("--rtol", rtol, "relative tolerance");
   app.add_option("--atol", atol, "absolute tolerance");
   app.add_option("--t-final", t_final, "final time [s]");
@@ -78,6 +78,46 @@ void SolverOverrides::apply(SolverSettings& s) const {
     throw DiagramError("command line: --" + flag + " (or the file's solver." + e.key() +
                        "): " + e.what());
   }
+}
+
+void FormationOptions::add_to(CLI::App& app) {
+  app.add_option("--vessels", vessels, "number of vessels N (>= 1)")->required();
+  app.add_option("--topology", topology, "communication graph: tree, chain or ring")
+      ->capture_default_str();
+  app.add_option("--layout", layout, "formation offsets P_i: circle or grid")
+      ->capture_default_str();
+  app.add_option("--spacing", spacing,
+                 "distance between neighbouring slots [m] (default 2 sin(pi/5): the paper's "
+                 "circle of radius 1 for 5 vessels)");
+  app.add_option("--seed", seed, "seed of the initial offsets and of the disturbances")
+      ->capture_default_str();
+  app.add_option("--t-final", t_final, "final time [s]")->capture_default_str();
+  app.add_option("--linear-solver", linear_solver, "the solver section's linear_solver")
+      ->capture_default_str();
+  auto* full = app.add_flag("--full-log", full_log, "log every vessel (default for N <= 20)");
+  auto* summary =
+      app.add_flag("--summary-log", summary_log, "log a few columns only (default for N > 20)");
+  full->excludes(summary);
+  app.add_option("--vessel-subsystem", vessel_subsystem,
+                 "the vessel subsystem file, relative to the current directory")
+      ->capture_default_str();
+  app.add_option("--out", out, "the diagram file to write")->required();
+}
+
+generators::FormationSpec FormationOptions::spec() const {
+  generators::FormationSpec s;
+  s.vessels = vessels;
+  s.topology = generators::parse_topology(topology);
+  s.layout = generators::parse_layout(layout);
+  if (spacing) s.spacing = *spacing;
+  if (seed < 0)
+    throw DiagramError("formation: --seed must be an integer >= 0, got " + std::to_string(seed));
+  s.seed = static_cast<std::uint64_t>(seed);
+  s.t_final = t_final;
+  s.linear_solver = linear_solver;
+  if (full_log) s.full_log = true;
+  if (summary_log) s.full_log = false;
+  return s;
 }
 
 }  // namespace flotilla::cli

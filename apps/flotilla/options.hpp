@@ -1,12 +1,15 @@
 #pragma once
-// Options shared by the commands that load a diagram.
+// The options of the commands: those shared by the commands that load a diagram, and
+// those of `flotilla formation`.
 #include <CLI/CLI.hpp>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "framework/json_loader.hpp"
 #include "framework/solver_settings.hpp"
+#include "generators/formation.hpp"
 
 namespace flotilla::cli {
 
@@ -26,6 +29,24 @@ struct SolverOverrides {
 
   void add_to(CLI::App& app);
   void apply(SolverSettings& settings) const;  // throws DiagramError for bad values
+};
+
+// The options of `flotilla formation` (docs/formations.md).
+struct FormationOptions {
+  int vessels = 0;
+  std::string topology = "tree";
+  std::string layout = "circle";
+  std::optional<double> spacing;
+  std::int64_t seed = 1;  // signed, so that a negative seed is reported as such
+  double t_final = 70.0;
+  std::string linear_solver = "auto";
+  bool full_log = false;
+  bool summary_log = false;
+  std::string vessel_subsystem = "diagrams/paper/subsystems/vessel.json";
+  std::string out;
+
+  void add_to(CLI::App& app);
+  generators::FormationSpec spec() const;  // throws DiagramError for bad values
 };
 
 }  // namespace flotilla::cli
