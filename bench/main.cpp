@@ -1,0 +1,45 @@
+// flotilla_bench: the framework's overhead against a hand-fused baseline, and the cost of
+// formations of N vessels. Prints tables (Markdown); run from the repository root.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "bench/baseline_comparison.hpp"
+#include "bench/scaling.hpp"
+#include "framework/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"flotilla_bench: diagram against hand-fused baseline, and formation scaling"};
+  flotilla::bench::BaselineComparisonOptions comparison;
+  flotilla::bench::ScalingOptions scaling;
+  bool skip_comparison = false;
+  bool skip_scaling = false;
+  app.add_option("--repeats", comparison.repeats, "runs of the diagram and of the baseline each")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--t-final", comparison.t_final, "horizon of the five-vessel runs [s]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--comparison-linear-solver", comparison.linear_solver,
+                 "linear solver of the five-vessel runs (default: the diagram file's)");
+  app.add_option("--rhs-calls", comparison.rhs_calls, "calls per timing of one right-hand side")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--vessels", scaling.vessels, "formation sizes of the scaling runs")
+      ->delimiter(',');
+  app.add_option("--scaling-t-final", scaling.t_final, "horizon of every scaling run [s]")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--linear-solver", scaling.linear_solver,
+                 "linear solver of the scaling runs: auto, dense, klu, krylov");
+  app.add_option("--topology", scaling.topology, "graph of the scaling runs: tree, chain, ring");
+  app.add_option("--work-dir", scaling.work_directory, "where the generated diagrams go");
+  app.add_flag("--skip-comparison", skip_comparison, "only the scaling runs");
+  app.add_flag("--skip-scaling", skip_scaling, "only the diagram against the baseline");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    bool ok = true;
+    if (!skip_comparison) ok = flotilla::bench::compare_with_baseline(comparison, std::cout) && ok;
+    if (!skip_comparison && !skip_scaling) std::cout << "\n";
+    if (!skip_scaling) ok = flotilla::bench::measure_scaling(scaling, std::cout) && ok;
+    return ok ? 0 : 2;
+  } catch (const flotilla::Error& e) {
+    std::cerr << "flotilla_bench: error: " << e.what() << "\n";
+    return 2;
+  }
+}
