@@ -42,6 +42,11 @@ int cvode_sparse_jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix jacobia
 // Up to this many states, auto takes the dense solver: its n right-hand sides and O(n^3)
 // factorisation per Jacobian cost less there than the bookkeeping of a sparse one.
 constexpr int kDenseAutomaticLimit = 64;
+// Above this many, auto takes matrix-free GMRES: KLU's factors and the Jacobian outgrow
+// the caches and its cost per state rises (measured on the formation: KLU is 20 % faster
+// than GMRES at 50 vessels, 5150 states, and 20 % slower at 1000 vessels, 103000 states;
+// GMRES' cost per state stays flat). See README, Performance.
+constexpr int kSparseAutomaticLimit = 40000;
 
 void cvode_error_handler(int /*code*/, const char* /*module*/, const char* function, char* msg,
                          void* data) {
@@ -60,9 +65,10 @@ CvodeIntegrator::CvodeIntegrator(const SolverSettings& settings, OdeSystem& syst
   if (memory_ == nullptr) throw Error("cvode: CVodeCreate failed");
   check(CVodeSetErrHandlerFn(memory_, cvode_error_handler, this), "CVodeSetErrHandlerFn");
 
-  const bool wants_pattern = settings.linear_solver == LinearSolver::kSparse ||
-                             (settings.linear_solver == LinearSolver::kAutomatic &&
-                              settings.method == Method::kBdf && size > kDenseAutomaticLimit);
+  const bool wants_pattern =
+      settings.linear_solver == LinearSolver::kSparse ||
+      (settings.linear_solver == LinearSolver::kAutomatic && settings.method == Method::kBdf &&
+       size > kDenseAutomaticLimit && size <= kSparseAutomaticLimit);
   if (wants_pattern) pattern_ = system.jacobian_pattern();
   linear_solver_kind_ = resolve_linear_solver(settings, size, pattern_);
   if (linear_solver_kind_ == LinearSolver::kSparse) {
@@ -81,6 +87,7 @@ LinearSolver resolve_linear_solver(const SolverSettings& settings, int size,
                                    const SparsityPattern* pattern) {
   if (settings.linear_solver != LinearSolver::kAutomatic) return settings.linear_solver;
   if (settings.method != Method::kBdf) return LinearSolver::kNone;
+  if (size > kSparseAutomaticLimit) return LinearSolver::kKrylov;
   if (size <= kDenseAutomaticLimit || pattern == nullptr) return LinearSolver::kDense;
   return LinearSolver::kSparse;
 }

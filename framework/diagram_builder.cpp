@@ -51,10 +51,11 @@ Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block
   if (name.empty() || name.find('.') != std::string::npos)
     throw DiagramError(
         with_origin(origin, "block name '" + name + "' must be non-empty and contain no '.'"));
-  for (const auto& e : entries_)
-    if (e.name == name)
-      throw DiagramError(with_origin(
-          origin, "duplicate block name '" + name + "' (first declared at " + e.origin + ")"));
+  const auto [existing, inserted] = entry_index_.emplace(name, static_cast<int>(entries_.size()));
+  if (!inserted)
+    throw DiagramError(with_origin(origin, "duplicate block name '" + name +
+                                               "' (first declared at " +
+                                               entries_[existing->second].origin + ")"));
   entries_.push_back({name, std::move(origin), std::move(block), std::move(type), false, ""});
   return *entries_.back().block;
 }
@@ -70,8 +71,7 @@ void DiagramBuilder::add_port(const std::string& name, int width, std::string de
 }
 
 bool DiagramBuilder::has(const std::string& name) const {
-  return std::any_of(entries_.begin(), entries_.end(),
-                     [&](const Entry& e) { return e.name == name; });
+  return entry_index_.count(name) > 0;
 }
 
 void DiagramBuilder::connect(const std::string& from, const std::string& to, std::string origin) {

@@ -15,6 +15,7 @@
 //   System system = std::move(b).build();
 #include <memory>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "framework/block.hpp"
@@ -57,6 +58,7 @@ class DiagramBuilder {
     std::string origin;
   };
   std::vector<Entry> entries_;
+  std::unordered_map<std::string, int> entry_index_;  // by name: duplicates found in O(1)
   std::vector<Connection> connections_;
 };
 

@@ -48,6 +48,7 @@ RadialBasis::RadialBasis(int dimension, const Eigen::VectorXd& grid, double widt
       rest /= g;
     }
   }
+  centres_by_axis_ = centres_.transpose();
   declare_input("x", dimension);
   declare_output("phi", first_ + count, true);
 }
@@ -55,9 +56,14 @@ RadialBasis::RadialBasis(int dimension, const Eigen::VectorXd& grid, double widt
 void RadialBasis::outputs(const Context& ctx) const {
   const ConstVectorMap x = ctx.input(kX);
   VectorMap phi = ctx.output(0);
-  if (first_ == 1) phi[0] = 1.0;                      // the bias
-  for (Eigen::Index k = 0; k < centres_.cols(); ++k)  // g_k = exp(-||x - c_k||^2 / w^2)
-    phi[first_ + k] = std::exp(-(x - centres_.col(k)).squaredNorm() * inverse_width_squared_);
+  if (first_ == 1) phi[0] = 1.0;  // the bias
+  // g_k = exp(-||x - c_k||^2 / w^2): the squared distances axis by axis over all centres
+  // at once (contiguous, vectorised), summed in the order of ||.||^2, then the exponentials.
+  auto g = phi.tail(centres_by_axis_.rows()).array();
+  g = (centres_by_axis_.col(0).array() - x[0]).square();
+  for (Eigen::Index a = 1; a < centres_by_axis_.cols(); ++a)
+    g += (centres_by_axis_.col(a).array() - x[a]).square();
+  for (Eigen::Index k = 0; k < g.size(); ++k) g[k] = std::exp(-g[k] * inverse_width_squared_);
 }
 
 // clang-format off

@@ -27,7 +27,8 @@ class RadialBasis final : public Block {
   const Eigen::MatrixXd& centres() const { return centres_; }
 
  private:
-  Eigen::MatrixXd centres_;  // d x G
+  Eigen::MatrixXd centres_;          // d x G
+  Eigen::MatrixXd centres_by_axis_;  // G x d: each axis' coordinates contiguous
   double inverse_width_squared_;
   int first_;  // the index in phi of g_1: 1 with the bias, else 0
 };

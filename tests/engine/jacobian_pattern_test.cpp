@@ -217,12 +217,14 @@ TEST(SparseSolver, FormationMatchesTheKrylovSolution) {
   }
 }
 
-TEST(LinearSolverChoice, AutomaticIsDenseForSmallSystemsAndKluForLargeOnes) {
+TEST(LinearSolverChoice, AutomaticIsDenseForSmallSystemsKluForLargeOnesKrylovForHuge) {
   SolverSettings s;
   const SparsityPattern p = jacobian_pattern(structured_system());
   EXPECT_EQ(resolve_linear_solver(s, 7, &p), LinearSolver::kDense);
   EXPECT_EQ(resolve_linear_solver(s, 515, &p), LinearSolver::kSparse);
   EXPECT_EQ(resolve_linear_solver(s, 515, nullptr), LinearSolver::kDense);
+  EXPECT_EQ(resolve_linear_solver(s, 40000, &p), LinearSolver::kSparse);
+  EXPECT_EQ(resolve_linear_solver(s, 40001, nullptr), LinearSolver::kKrylov);
   s.method = Method::kAdams;
   EXPECT_EQ(resolve_linear_solver(s, 515, &p), LinearSolver::kNone);
   s.method = Method::kBdf;
