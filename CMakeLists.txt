@@ -86,6 +86,18 @@ target_link_libraries(flotilla PRIVATE flotilla_blocks flotilla_framework CLI11:
 if(TARGET flotilla_generators)
   target_link_libraries(flotilla PRIVATE flotilla_generators)
 endif()
+# MPI (Open MPI from Debian, scripts/setup.sh) shares a sweep's cases among the ranks of
+# `mpirun -n K flotilla sweep ...`; without it, sweeps run in one process.
+option(FLOTILLA_WITH_MPI "Build flotilla sweep with MPI when MPI is found" ON)
+if(FLOTILLA_WITH_MPI)
+  find_package(MPI COMPONENTS CXX)
+  if(MPI_CXX_FOUND)
+    target_link_libraries(flotilla PRIVATE MPI::MPI_CXX)
+    target_compile_definitions(flotilla PRIVATE FLOTILLA_HAVE_MPI)
+  else()
+    message(WARNING "MPI not found: flotilla sweep runs in one process only")
+  endif()
+endif()
 
 # The hand-fused baseline of the five-vessel formation and the benchmark program (bench/).
 add_subdirectory(bench)

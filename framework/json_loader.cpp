@@ -813,6 +813,10 @@ LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options) 
   }
 }
 
+Json read_json_file(const std::string& path) {
+  return read_json(path);
+}
+
 Json parse_command_line_value(const std::string& text) {
   if (nesting_depth(text) > kMaxNesting)
     throw DiagramError("'" + text.substr(0, 40) + "...': nested deeper than " +

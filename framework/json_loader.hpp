@@ -48,6 +48,9 @@ struct LoadedDiagram {
 
 LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options = {});
 
+// Reads and parses a JSON file (nesting limited); DiagramError with line and column.
+Json read_json_file(const std::string& path);
+
 // Parses a command-line value: JSON if it parses ("3", "[1,2]"), else an expression ("2*pi").
 Json parse_command_line_value(const std::string& text);
 

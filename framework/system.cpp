@@ -74,4 +74,59 @@ SignalSlice System::signal(const std::string& reference) const {
   return {slice.offset + first, last - first};
 }
 
+namespace {
+
+// Why blocks a and b (same position in two builds) are not interchangeable, or "".
+std::string structural_difference(const SystemBlock& a, const SystemBlock& b) {
+  const Block& x = *a.block;
+  const Block& y = *b.block;
+  if (a.name != b.name) return "it is '" + b.name + "' in the other build";
+  if (a.type != b.type) return "its type is " + b.type + " instead of " + a.type;
+  if (x.input_ports().size() != y.input_ports().size() ||
+      x.output_ports().size() != y.output_ports().size())
+    return "its port count differs";
+  for (std::size_t i = 0; i < x.input_ports().size(); ++i)
+    if (x.input_ports()[i].width != y.input_ports()[i].width)
+      return "input '" + x.input_ports()[i].name + "' has width " +
+             std::to_string(y.input_ports()[i].width) + " instead of " +
+             std::to_string(x.input_ports()[i].width);
+  for (std::size_t i = 0; i < x.output_ports().size(); ++i) {
+    if (x.output_ports()[i].width != y.output_ports()[i].width)
+      return "output '" + x.output_ports()[i].name + "' has width " +
+             std::to_string(y.output_ports()[i].width) + " instead of " +
+             std::to_string(x.output_ports()[i].width);
+    if (x.output_ports()[i].feedthrough_inputs != y.output_ports()[i].feedthrough_inputs)
+      return "output '" + x.output_ports()[i].name + "' has another direct feedthrough";
+  }
+  if (x.continuous_state_size() != y.continuous_state_size())
+    return "it has " + std::to_string(y.continuous_state_size()) +
+           " continuous states instead of " + std::to_string(x.continuous_state_size());
+  if (x.discrete_state_size() != y.discrete_state_size()) return "its discrete state size differs";
+  if (x.sample_time() != y.sample_time()) return "its sample time differs";
+  if (x.state_coupling() != y.state_coupling() || x.outputs_per_port() != y.outputs_per_port() ||
+      x.initial_state_from_inputs() != y.initial_state_from_inputs())
+    return "its declared structure differs";
+  if (a.input_offsets != b.input_offsets) return "its inputs are wired differently";
+  return "";
+}
+
+}  // namespace
+
+void System::take_blocks_from(System&& other) {
+  if (other.blocks_.size() != blocks_.size())
+    throw DiagramError("the diagram has " + std::to_string(other.blocks_.size()) +
+                       " blocks with these parameters, " + std::to_string(blocks_.size()) +
+                       " without: parameters may not change its structure");
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const std::string why = structural_difference(blocks_[b], other.blocks_[b]);
+    if (!why.empty())
+      throw DiagramError("block '" + blocks_[b].name + "' (" + blocks_[b].origin +
+                         ") changes structure with these parameters: " + why);
+  }
+  if (other.order_ != order_ || other.sample_times_ != sample_times_)
+    throw DiagramError("the execution order or the sample times change with these parameters");
+  for (std::size_t b = 0; b < blocks_.size(); ++b)
+    blocks_[b].block = std::move(other.blocks_[b].block);
+}
+
 }  // namespace flotilla

@@ -62,6 +62,12 @@ class System {
   // Every output port by its name "block.port" (subsystem ports included).
   const std::map<std::string, SignalSlice>& signals() const { return signal_names_; }
 
+  // Takes the blocks of `other`, a build of the same diagram with other parameter values,
+  // keeping this System's structure (buffers, offsets, execution order): what a sweep does
+  // between cases. Throws DiagramError naming the first block whose structure (type,
+  // ports, widths, feedthrough, states, sample time) differs; nothing is taken then.
+  void take_blocks_from(System&& other);
+
  private:
   friend class DiagramBuilder;
   std::vector<SystemBlock> blocks_;

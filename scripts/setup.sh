@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   libeigen3-dev libsundials-dev libsuitesparse-dev nlohmann-json3-dev libcli11-dev
-  libgtest-dev googletest
+  libgtest-dev googletest openmpi-bin libopenmpi-dev
   gnuplot-nox python3-jsonschema
 )
 

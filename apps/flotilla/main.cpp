@@ -1,4 +1,4 @@
-// flotilla: run, check, list and draw block diagrams, and write formation diagrams.
+// flotilla: run, check, list and draw block diagrams, write formation diagrams, run sweeps.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
@@ -8,6 +8,7 @@
 
 #include "apps/flotilla/options.hpp"
 #include "apps/flotilla/progress.hpp"
+#include "apps/flotilla/sweep_command.hpp"
 #include "framework/comparison.hpp"
 #include "framework/describe.hpp"
 #include "framework/error.hpp"
@@ -201,6 +202,13 @@ int main(int argc, char** argv) {
       "formation", "write a formation diagram of N vessels (docs/formations.md)");
   formation_options.add_to(*formation);
 
+  flotilla::cli::SweepOptions sweep_options;
+  auto* sweep = app.add_subcommand(
+      "sweep",
+      "run every case of a sweep file (variants x parameters x seeds; docs/sweeps.md): "
+      "DIR/cases.csv, DIR/summary.md and .json; under mpirun the cases are shared by the ranks");
+  sweep_options.add_to(*sweep);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -219,6 +227,7 @@ int main(int argc, char** argv) {
     }
     if (*blocks) return blocks_command(only_type);
     if (*formation) return formation_command(formation_options);
+    if (*sweep) return flotilla::cli::sweep_command(sweep_options);
     if (*graph) {
       const auto diagram =
           flotilla::load_diagram(graph_diagram.diagram, graph_diagram.load_options());

@@ -1,0 +1,27 @@
+#pragma once
+// `flotilla sweep SWEEP.json --out DIR`: every case of a sweep file (docs/sweeps.md), on
+// one process or across the ranks of `mpirun -n K`.
+#include <optional>
+#include <string>
+
+namespace CLI {
+class App;
+}
+
+namespace flotilla::cli {
+
+struct SweepOptions {
+  std::string file;
+  std::string out = "out/sweep";
+  std::optional<double> t_final;  // overrides the sweep file's (and the diagram's) horizon
+  std::optional<int> seeds;       // overrides the number of seeds
+  bool quiet = false;
+
+  void add_to(CLI::App& app);
+};
+
+// Returns the exit code: 0 when the sweep ran (failed cases are recorded in cases.csv),
+// 2 for a bad sweep file or diagram (the message names them).
+int sweep_command(const SweepOptions& options);
+
+}  // namespace flotilla::cli

@@ -1,0 +1,166 @@
+#include "framework/sweep_runner.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "framework/csv_table.hpp"
+#include "framework/error.hpp"
+#include "framework/metrics.hpp"
+#include "framework/signal_sink.hpp"
+#include "framework/simulator.hpp"
+
+namespace flotilla {
+
+namespace {
+
+std::string variant_key(const SweepCase& c) {
+  std::string key;
+  for (const auto& [name, choice] : c.variants) key += name + "=" + choice + ";";
+  return key;
+}
+
+// One metric's result as columns: a number; a list (by label when the metric has one
+// label per entry, else by index); nested lists by index.
+void flatten(const std::string& name, const Json& value, const std::vector<std::string>& labels,
+             std::vector<std::pair<std::string, double>>& out) {
+  if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const std::string key = labels.size() == value.size() ? labels[i] : std::to_string(i);
+      flatten(name + "[" + key + "]", value[i], {}, out);
+    }
+    return;
+  }
+  out.emplace_back(
+      name, value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN());
+}
+
+CsvTable as_table(const MemorySink& sink) {
+  CsvTable table;
+  table.header.push_back("time");
+  table.columns.push_back(sink.times());
+  for (std::size_t c = 0; c < sink.columns().size(); ++c) {
+    table.header.push_back(sink.columns()[c]);
+    std::vector<double> column;
+    column.reserve(sink.rows().size());
+    for (const auto& row : sink.rows()) column.push_back(row[c]);
+    table.columns.push_back(std::move(column));
+  }
+  return table;
+}
+
+void apply(const SweepSolver& s, SolverSettings& settings) {
+  if (s.method) settings.method = parse_method(*s.method);
+  if (s.linear_solver) settings.linear_solver = parse_linear_solver(*s.linear_solver);
+  if (s.rtol) settings.relative_tolerance = *s.rtol;
+  if (s.atol) settings.absolute_tolerance = *s.atol;
+  if (s.t_final) settings.final_time = *s.t_final;
+  if (s.output_interval) settings.output_interval = *s.output_interval;
+  if (s.max_step) settings.max_step = *s.max_step;
+  validate(settings);
+}
+
+}  // namespace
+
+Json to_json(const CaseResult& r) {
+  Json metrics = Json::array();
+  for (const auto& [name, value] : r.metrics)
+    metrics.push_back({name, std::isfinite(value) ? Json(value) : Json()});
+  return {{"index", r.index}, {"completed", r.completed},       {"message", r.message},
+          {"steps", r.steps}, {"wall_seconds", r.wall_seconds}, {"metrics", metrics}};
+}
+
+CaseResult case_result_from_json(const Json& j) {
+  CaseResult r;
+  r.index = j.at("index").get<int>();
+  r.completed = j.at("completed").get<bool>();
+  r.message = j.at("message").get<std::string>();
+  r.steps = j.at("steps").get<long>();
+  r.wall_seconds = j.at("wall_seconds").get<double>();
+  for (const Json& m : j.at("metrics"))
+    r.metrics.emplace_back(m[0].get<std::string>(), m[1].is_number()
+                                                        ? m[1].get<double>()
+                                                        : std::numeric_limits<double>::quiet_NaN());
+  return r;
+}
+
+SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case) : spec_(spec) {
+  LoadedDiagram d;
+  try {
+    d = load_diagram(spec.diagram, options_for(first_case));
+  } catch (const DiagramError& e) {
+    throw DiagramError(spec.file + ": the diagram with the first case's settings (" +
+                       first_case.group_key() + "): " + e.what());
+  }
+  for (const std::string& name : spec.metrics) {
+    bool found = false;
+    std::string known;
+    for (const MetricSpec& m : d.metrics) {
+      found = found || m.name == name;
+      known += (known.empty() ? "" : ", ") + m.name;
+    }
+    if (!found)
+      throw DiagramError(spec.file + ": /metrics: '" + name + "' is not a metric of " +
+                         spec.diagram + " (its metrics: " + (known.empty() ? "none" : known) + ")");
+  }
+  SolverSettings settings = d.solver;
+  try {
+    apply(spec.solver, settings);
+  } catch (const DiagramError& e) {
+    throw DiagramError(spec.file + ": /solver: " + e.what());
+  }
+  built_.emplace(variant_key(first_case), std::move(d));
+}
+
+LoadOptions SweepRunner::options_for(const SweepCase& c) const {
+  LoadOptions o;
+  for (const auto& [name, choice] : c.variants) o.variants[name] = choice;
+  for (const auto& [name, value] : c.parameters) o.parameters[name] = value;
+  if (c.seed) o.parameters[spec_.seed_parameter] = Json(*c.seed);
+  return o;
+}
+
+LoadedDiagram& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh) {
+  const std::string key = variant_key(c);
+  auto it = built_.find(key);
+  if (it == built_.end()) return built_.emplace(key, std::move(fresh)).first->second;
+  it->second.system.take_blocks_from(std::move(fresh.system));
+  it->second.solver = fresh.solver;  // may depend on parameters (t_final = "=20*T")
+  return it->second;
+}
+
+CaseResult SweepRunner::run(const SweepCase& c) {
+  const auto start = std::chrono::steady_clock::now();
+  CaseResult result;
+  result.index = c.index;
+  try {
+    LoadedDiagram& d = built_for(c, load_diagram(spec_.diagram, options_for(c)));
+    SolverSettings settings = d.solver;
+    apply(spec_.solver, settings);
+    Simulator sim(d.system, settings);
+    MemorySink sink;
+    const RunResult run = sim.run(resolve_log(d.system, d.log), sink);
+    result.steps = run.stats.steps;
+    if (run.status != RunResult::Status::kCompleted) {
+      result.message = run.message;
+    } else {
+      std::vector<MetricSpec> wanted;
+      for (const MetricSpec& m : d.metrics)
+        if (spec_.metrics.empty() ||
+            std::find(spec_.metrics.begin(), spec_.metrics.end(), m.name) != spec_.metrics.end())
+          wanted.push_back(m);
+      const Json values = compute_metrics(wanted, as_table(sink));
+      for (const MetricSpec& m : wanted)
+        flatten(m.name, values.at(m.name), m.labels, result.metrics);
+      result.completed = true;
+    }
+  } catch (const Error& e) {
+    result.completed = false;
+    result.message = e.what();
+  }
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace flotilla
