@@ -85,13 +85,25 @@ CaseResult case_result_from_json(const Json& j) {
 }
 
 SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case) : spec_(spec) {
+  // The diagram with the first case's variants and its own parameter values: what is
+  // wrong here is wrong for every case (a case's own values may fail on their own).
+  LoadOptions defaults;
+  for (const auto& [name, choice] : first_case.variants) defaults.variants[name] = choice;
   LoadedDiagram d;
   try {
-    d = load_diagram(spec.diagram, options_for(first_case));
+    d = load_diagram(spec.diagram, defaults);
   } catch (const DiagramError& e) {
-    throw DiagramError(spec.file + ": the diagram with the first case's settings (" +
-                       first_case.group_key() + "): " + e.what());
+    throw DiagramError(spec.file + ": the diagram " + spec.diagram + ": " + e.what());
   }
+  auto require_parameter = [&](const std::string& name, const std::string& path) {
+    if (d.parameters.contains(name)) return;
+    std::string known;
+    for (const auto& [k, v] : d.parameters.items()) known += (known.empty() ? "" : ", ") + k;
+    throw DiagramError(spec.file + ": " + path + ": '" + name + "' is not a parameter of " +
+                       spec.diagram + " (its parameters: " + known + ")");
+  };
+  for (const SweepAxis& a : spec.parameters) require_parameter(a.name, "/parameters/" + a.name);
+  if (spec.seed_count > 0) require_parameter(spec.seed_parameter, "/seeds/parameter");
   for (const std::string& name : spec.metrics) {
     bool found = false;
     std::string known;

@@ -81,9 +81,14 @@ class SweepParser {
       for (long k = 0; k < n; ++k) {
         const double s = n == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(n - 1);
         // The ends exactly as written; in between, linear or geometric steps.
+        // Log: the exponent as a weighted mean of the ends' decimal exponents, so that a
+        // range of decades gives exact powers of ten (1e2, 1e3, 1e4, 1e5).
+        const double e = (std::log10(from) * static_cast<double>(n - 1 - k) +
+                          std::log10(to) * static_cast<double>(k)) /
+                         static_cast<double>(n - 1);
         const double x = k == 0       ? from
                          : k == n - 1 ? to
-                         : log        ? from * std::pow(to / from, s)
+                         : log        ? std::pow(10.0, e)
                                       : from + s * (to - from);
         out.emplace_back(x);
       }

@@ -26,7 +26,9 @@ Eigen::Matrix3d checked_inverse(const Eigen::Matrix3d& M) {
 StatePredictor::StatePredictor(const Eigen::Matrix3d& M, const Eigen::Vector3d& h,
                                const Eigen::Vector3d& k2)
     : inverse_M_(checked_inverse(M)), injection_(h + k2) {
-  control::detail::require_positive_entries("h", h);
+  // h_i1 = 0 leaves the predictor damped by k_i2 (the paper's Remark 7 study scales h_i1
+  // down to 0); only a negative or non-finite gain is refused.
+  control::detail::require_nonnegative_entries("h", h);
   control::detail::require_positive_entries("k2", k2);
   declare_input("estimate", 3);
   declare_input("tau", 3);
@@ -64,7 +66,7 @@ FLOTILLA_REGISTER_BLOCK(state_predictor, {
   .summary = "state predictor (19): M nu_hat_dot = -estimate + tau - (h + k2) nu_tilde, "
              "nu_tilde = nu_hat - nu, nu_hat(0) = nu(0)",
   .params = {{"M", "matrix", "", "the 3x3 inertia matrix M (invertible)"},
-             {"h", "vector", "", "the diagonal of h_i1 (3 entries > 0; a number: all equal)"},
+             {"h", "vector", "", "the diagonal of h_i1 (3 entries >= 0; a number: all equal)"},
              {"k2", "vector", "", "the diagonal of k_i2 (3 entries > 0; a number: all equal)"}},
   .inputs = {{"estimate", "3", "W_hat^T phi, the learned uncertainty (AdaptiveWeights)"},
              {"tau", "3", "the control force tau_i (KineticLaw)"},
