@@ -549,6 +549,11 @@ def main(argv):
         return 1
     validator = jsonschema.Draft7Validator(schema)
 
+    # Sweep files (in a "studies" folder) follow schema/sweep.schema.json, diagrams the other.
+    with open(os.path.join(root, "schema", "sweep.schema.json")) as f:
+        sweep_schema = json.load(f)
+    jsonschema.Draft7Validator.check_schema(sweep_schema)
+    sweep_validator = jsonschema.Draft7Validator(sweep_schema)
     files = []
     for directory, _, names in os.walk(os.path.join(root, "diagrams")):
         files += [os.path.join(directory, n) for n in names if n.endswith(".json")]
@@ -561,8 +566,14 @@ def main(argv):
         except (OSError, ValueError) as e:
             report(label, False, f"not readable JSON: {e}")
             continue
-        error = first_error(validator, doc)
-        report(label, error is None, "" if error is None else f"at {where(error)}: {error.message}")
+        is_sweep = f"{os.sep}studies{os.sep}" in path
+        error = first_error(sweep_validator if is_sweep else validator, doc)
+        report(label + (" (sweep)" if is_sweep else ""), error is None,
+               "" if error is None else f"at {where(error)}: {error.message}")
+    for label, doc in [("a sweep without a diagram", {"variants": {"a": ["x"]}}),
+                       ("a sweep range with count and step", {"diagram": "d.json", "parameters": {"k": {"from": 0, "to": 1, "count": 2, "step": 0.5}}}),
+                       ("a sweep with seeds.count 0", {"diagram": "d.json", "seeds": {"count": 0}})]:
+        report(f"rejects {label}", first_error(sweep_validator, doc) is not None)
 
     check_documents(validator)
     if binary is not None and not os.access(binary, os.X_OK):

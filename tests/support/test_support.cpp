@@ -94,6 +94,7 @@ std::vector<std::string> diagram_files(bool include_subsystems) {
     if (!entry.is_regular_file() || entry.path().extension() != ".json") continue;
     const std::string rel = fs::relative(entry.path(), source_dir()).string();
     if (!include_subsystems && rel.find("/subsystems/") != std::string::npos) continue;
+    if (rel.find("/studies/") != std::string::npos) continue;  // sweep files (studies_test)
     out.push_back(rel);
   }
   std::sort(out.begin(), out.end());

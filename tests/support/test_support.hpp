@@ -33,7 +33,8 @@ struct Csv {
 Csv read_csv(const std::string& path);
 
 // Every diagram file under diagrams/ (relative to the repository root), sorted; the
-// files under a "subsystems" folder are used by others and are not run on their own.
+// files under a "subsystems" folder are used by others and are not run on their own; the
+// files under a "studies" folder are sweep files, not diagrams (tests/e2e/studies_test.cpp).
 std::vector<std::string> diagram_files(bool include_subsystems);
 
 // A fresh, empty temporary directory.
