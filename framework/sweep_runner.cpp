@@ -1,5 +1,6 @@
 #include "framework/sweep_runner.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -18,6 +19,17 @@ std::string variant_key(const SweepCase& c) {
   std::string key;
   for (const auto& [name, choice] : c.variants) key += name + "=" + choice + ";";
   return key;
+}
+
+// The first case (in case order) of c's variant choices: every parameter at its first value,
+// the first seed. Its build serves all the cases of those choices, on every MPI rank alike,
+// whichever of them the rank runs.
+SweepCase first_case_of(const SweepSpec& spec, const SweepCase& c) {
+  SweepCase first;
+  first.variants = c.variants;
+  for (const SweepAxis& a : spec.parameters) first.parameters.emplace_back(a.name, a.values.at(0));
+  if (spec.seed_count > 0) first.seed = spec.first_seed;
+  return first;
 }
 
 // One metric's result as columns: a number; a list (by label when the metric has one
@@ -121,7 +133,25 @@ SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case) : s
   } catch (const DiagramError& e) {
     throw DiagramError(spec.file + ": /solver: " + e.what());
   }
-  built_.emplace(variant_key(first_case), std::move(d));
+  // Every choice of the sweep's variants exists (a typo is the sweep's error, not a failed
+  // case per choice). Variants inactive with the first case's choices are checked as their
+  // cases load.
+  for (const auto& [name, choices] : spec.variants)
+    for (const VariantInfo& v : d.variants) {
+      if (v.name != name && v.path != name) continue;
+      for (std::size_t i = 0; i < choices.size(); ++i)
+        if (std::find(v.choices.begin(), v.choices.end(), choices[i]) == v.choices.end()) {
+          std::string known;
+          for (const std::string& k : v.choices) known += (known.empty() ? "" : ", ") + k;
+          throw DiagramError(spec.file + ": /variants/" + name + "/" + std::to_string(i) + ": '" +
+                             choices[i] + "' is not a choice of variant '" + v.path + "' of " +
+                             spec.diagram + " (its choices: " + known + ")");
+        }
+    }
+  // This build (the diagram's own parameter values) only checks the sweep: the first case
+  // of each choice of variants builds the diagram that serves that choice's cases
+  // (built_for), so values that all differ from the defaults in structure (a single sample
+  // time) still run.
 }
 
 LoadOptions SweepRunner::options_for(const SweepCase& c) const {
@@ -135,9 +165,28 @@ LoadOptions SweepRunner::options_for(const SweepCase& c) const {
 LoadedDiagram& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh) {
   const std::string key = variant_key(c);
   auto it = built_.find(key);
-  if (it == built_.end()) return built_.emplace(key, std::move(fresh)).first->second;
+  if (it == built_.end()) {
+    const SweepCase first = first_case_of(spec_, c);
+    if (first.parameters == c.parameters && first.seed == c.seed)
+      return built_.emplace(key, std::move(fresh)).first->second;
+    // Another rank may run the first case; build it here too. If its values do not load,
+    // the diagram's own values with these variant choices serve instead.
+    LoadedDiagram reference;
+    try {
+      reference = load_diagram(spec_.diagram, options_for(first));
+    } catch (const DiagramError&) {
+      LoadOptions defaults;
+      for (const auto& [name, choice] : c.variants) defaults.variants[name] = choice;
+      reference = load_diagram(spec_.diagram, defaults);
+    }
+    it = built_.emplace(key, std::move(reference)).first;
+  }
   it->second.system.take_blocks_from(std::move(fresh.system));
-  it->second.solver = fresh.solver;  // may depend on parameters (t_final = "=20*T")
+  // What else may depend on parameters: the solver (t_final = "=20*T"), the metrics'
+  // windows ("last": "=T_avg") and the log's references.
+  it->second.solver = fresh.solver;
+  it->second.metrics = std::move(fresh.metrics);
+  it->second.log = std::move(fresh.log);
   return it->second;
 }
 
@@ -168,6 +217,10 @@ CaseResult SweepRunner::run(const SweepCase& c) {
     }
   } catch (const Error& e) {
     result.completed = false;
+    result.message = e.what();
+  } catch (const std::exception& e) {  // not expected; still the case's failure, not the sweep's
+    result.completed = false;
+    result.metrics.clear();
     result.message = e.what();
   }
   result.wall_seconds =

@@ -30,8 +30,9 @@ CaseResult case_result_from_json(const Json& json);
 
 class SweepRunner {
  public:
-  // Loads the diagram with the first case's settings and checks the sweep against it
-  // (variants, parameters and metrics exist): throws DiagramError if not.
+  // Checks the sweep against the diagram (with the first case's variant choices and its
+  // own parameter values): its variants, choices, parameters and metrics exist. Throws
+  // DiagramError if not.
   SweepRunner(const SweepSpec& spec, const SweepCase& first_case);
 
   // Runs one case. Never throws for a case's own failure (a solver failure, parameters

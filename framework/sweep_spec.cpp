@@ -1,7 +1,9 @@
 #include "framework/sweep_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <set>
 
 #include "framework/error.hpp"
@@ -11,6 +13,44 @@
 namespace flotilla {
 
 namespace {
+
+constexpr double kExactIntegers = 9007199254740992.0;  // 2^53
+
+// The decimal places p (0 to 15) of v when v is a decimal: the double nearest to an
+// integer over 10^p (0.1 has 1, 2.5e-3 has 4, 100 has 0, 1/3 has none).
+std::optional<int> decimal_places(double v) {
+  double scale = 1.0;  // 10^p, exact
+  for (int p = 0; p <= 15; ++p, scale *= 10.0) {
+    const double m = std::round(v * scale);
+    if (std::fabs(m) >= kExactIntegers) return std::nullopt;
+    if (m / scale == v) return p;
+  }
+  return std::nullopt;
+}
+
+// The values of a linear range as exact decimals: when `from` and `to` (and `step`) are
+// decimals of up to 15 places, value k is (F d + (T - F) k) / (d 10^p) (count ranges,
+// d = count - 1) or (F + k S) / 10^p (step ranges), F, T, S the ends and the step in units
+// of 10^-p: integers, so that each value is one correctly rounded division, the double
+// nearest to the decimal (0.1 to 0.5 in 4 steps gives 0.3, not 0.30000000000000004).
+// Empty when they are not such decimals.
+struct DecimalGrid {
+  double scale = 1.0, from = 0.0, to = 0.0, step = 0.0;
+};
+std::optional<DecimalGrid> decimal_grid(double from, double to, std::optional<double> step) {
+  int p = 0;
+  for (const double v : {from, to, step.value_or(0.0)}) {
+    const std::optional<int> places = decimal_places(v);
+    if (!places) return std::nullopt;
+    p = std::max(p, *places);
+  }
+  DecimalGrid g;
+  for (int i = 0; i < p; ++i) g.scale *= 10.0;
+  g.from = std::round(from * g.scale);
+  g.to = std::round(to * g.scale);
+  g.step = step ? std::round(*step * g.scale) : 0.0;
+  return g;
+}
 
 class SweepParser {
  public:
@@ -62,8 +102,10 @@ class SweepParser {
     check_keys(v, path, {"values", "from", "to", "count", "step", "scale", "comment"},
                "a list of values or a range {\"from\", \"to\", \"count\"}");
     if (v.contains("values")) {
-      if (v.contains("from") || v.contains("to"))
-        fail(path, "give either \"values\" or a range (\"from\", \"to\"), not both");
+      for (const char* key : {"from", "to", "count", "step", "scale"})
+        if (v.contains(key))
+          fail(path + "/" + key,
+               "give either \"values\" or a range (\"from\", \"to\", ...), not both");
       return values(v["values"], path + "/values");
     }
     if (!v.contains("from") || !v.contains("to")) fail(path, "a range needs \"from\" and \"to\"");
@@ -78,18 +120,25 @@ class SweepParser {
     std::vector<Json> out;
     if (v.contains("count")) {
       const long n = count(v["count"], path + "/count", 1);
+      const auto d = static_cast<double>(n - 1);
+      std::optional<DecimalGrid> g = log ? std::nullopt : decimal_grid(from, to, std::nullopt);
+      if (g && ((std::fabs(g->from) + std::fabs(g->to - g->from)) * d >= kExactIntegers ||
+                g->scale * d >= kExactIntegers))
+        g.reset();
       for (long k = 0; k < n; ++k) {
-        const double s = n == 1 ? 0.0 : static_cast<double>(k) / static_cast<double>(n - 1);
+        const auto kd = static_cast<double>(k);
         // The ends exactly as written; in between, linear or geometric steps.
-        // Log: the exponent as a weighted mean of the ends' decimal exponents, so that a
-        // range of decades gives exact powers of ten (1e2, 1e3, 1e4, 1e5).
-        const double e = (std::log10(from) * static_cast<double>(n - 1 - k) +
-                          std::log10(to) * static_cast<double>(k)) /
-                         static_cast<double>(n - 1);
-        const double x = k == 0       ? from
-                         : k == n - 1 ? to
-                         : log        ? std::pow(10.0, e)
-                                      : from + s * (to - from);
+        double x = from;
+        if (k > 0 && k == n - 1)
+          x = to;
+        else if (k > 0 && log)
+          // The exponent as a weighted mean of the ends' decimal exponents, so that a range
+          // of decades gives exact powers of ten (1e2, 1e3, 1e4, 1e5).
+          x = std::pow(10.0, (std::log10(from) * (d - kd) + std::log10(to) * kd) / d);
+        else if (k > 0 && g)
+          x = (g->from * d + (g->to - g->from) * kd) / (g->scale * d);
+        else if (k > 0)
+          x = from + kd / d * (to - from);
         out.emplace_back(x);
       }
       return out;
@@ -99,9 +148,18 @@ class SweepParser {
     if (!(step > 0.0) || (to - from) / step > static_cast<double>(kMaxSweepCases))
       fail(path + "/step",
            "expected a step > 0 giving at most " + std::to_string(kMaxSweepCases) + " values");
-    const auto n = static_cast<long>(std::floor((to - from) / step * (1.0 + 1e-12))) + 1;
+    std::optional<DecimalGrid> g = decimal_grid(from, to, step);
+    // With decimals, the count is exact: 0 to 0.3 by 0.1 has 4 values.
+    const auto n = static_cast<long>(g ? std::floor((g->to - g->from) / g->step)
+                                       : std::floor((to - from) / step * (1.0 + 1e-12))) +
+                   1;
     if (n < 1) fail(path, "the range is empty (to < from)");
-    for (long k = 0; k < n; ++k) out.emplace_back(from + static_cast<double>(k) * step);
+    if (g && std::fabs(g->from) + std::fabs(g->step) * static_cast<double>(n) >= kExactIntegers)
+      g.reset();
+    for (long k = 0; k < n; ++k) {
+      const auto kd = static_cast<double>(k);
+      out.emplace_back(g ? (g->from + kd * g->step) / g->scale : from + kd * step);
+    }
     return out;
   }
 
@@ -219,6 +277,20 @@ std::string SweepCase::group_key() const {
 }
 
 std::vector<SweepCase> expand_cases(const SweepSpec& spec) {
+  // load_sweep checked these, but the command line's --seeds may have changed the seeds.
+  if (spec.seed_count > 0)
+    for (const SweepAxis& a : spec.parameters)
+      if (a.name == spec.seed_parameter)
+        throw DiagramError(spec.file + ": /parameters/" + a.name + ": '" + a.name +
+                           "' is the seed parameter, swept by the seeds (\"seeds\" or --seeds)");
+  long total = std::max(1, spec.seed_count);
+  for (const auto& [name, choices] : spec.variants)
+    if (total <= kMaxSweepCases) total *= static_cast<long>(choices.size());
+  for (const SweepAxis& a : spec.parameters)
+    if (total <= kMaxSweepCases) total *= static_cast<long>(a.values.size());
+  if (total > kMaxSweepCases)
+    throw DiagramError(spec.file + ": /: the sweep has more than " +
+                       std::to_string(kMaxSweepCases) + " cases");
   std::vector<SweepCase> cases(1);
   for (const auto& [name, choices] : spec.variants) {
     std::vector<SweepCase> next;

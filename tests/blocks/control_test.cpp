@@ -536,9 +536,14 @@ TEST(StatePredictor, RejectsASingularInertia) {
   M(2, 2) = 0.0;
   EXPECT_DIAGRAM_ERROR(blocks::StatePredictor p(M, Vector3d::Ones(), Vector3d::Ones()),
                        "M must be invertible");
+  // h_i1 may be 0 (the predictor is then damped by k_i2 alone), not negative.
   EXPECT_DIAGRAM_ERROR(
-      blocks::StatePredictor p(inertia(), Vector3d(1.0, 0.0, 1.0), Vector3d::Ones()),
-      "h[1] must be a positive number, got 0");
+      blocks::StatePredictor p(inertia(), Vector3d(1.0, -1.0, 1.0), Vector3d::Ones()),
+      "h[1] must be a number >= 0, got -1");
+  EXPECT_DIAGRAM_ERROR(
+      blocks::StatePredictor p(inertia(), Vector3d::Ones(), Vector3d(1.0, 0.0, 1.0)),
+      "k2[1] must be a positive number, got 0");
+  EXPECT_NO_THROW(blocks::StatePredictor p(inertia(), Vector3d::Zero(), Vector3d::Ones()));
 }
 
 TEST(StatePredictor, Registry) {

@@ -99,10 +99,14 @@ TEST(SeedStudy, MpirunWithTwoRanksGivesTheSerialCasesCsv) {
   const std::string args = " sweep " + study("seeds") + " --t-final 1 --seeds 3 --quiet --out ";
   const test::CommandResult a = run_flotilla(args.substr(1) + serial);
   ASSERT_EQ(a.exit_code, 0) << a.err;
-  // Open MPI refuses root unless told; CI runs as root.
-  const std::string mpi = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun -n 2 " +
-                          test::flotilla_binary() + args + ranks + " > " + ranks +
-                          "/stdout.txt 2> " + ranks + "/stderr.txt";
+  // Open MPI refuses root unless told; CI runs as root. Open MPI never frees what MPI_Init
+  // allocates, so the sanitized build's leak check is off for the ranks only.
+  const std::string mpi =
+      "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0\" "
+      "mpirun -n 2 " +
+      test::flotilla_binary() + args + ranks + " > " + ranks + "/stdout.txt 2> " + ranks +
+      "/stderr.txt";
   ASSERT_EQ(std::system(mpi.c_str()), 0) << test::read_file(ranks + "/stderr.txt");
   const std::string csv = test::read_file(serial + "/cases.csv");
   EXPECT_EQ(test::read_file(ranks + "/cases.csv"), csv);
