@@ -6,6 +6,7 @@
 
 #include "framework/json_loader.hpp"
 #include "framework/simulator.hpp"
+#include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla {
@@ -27,15 +28,7 @@ Outcome run(const LoadedDiagram& d, SolverSettings settings) {
   return r;
 }
 
-// Unit step response of m x'' + c x' + k x = F (underdamped, from rest).
-double step_response(double t, double m, double c, double k, double force) {
-  const double wn = std::sqrt(k / m);
-  const double zeta = c / (2.0 * std::sqrt(k * m));
-  const double wd = wn * std::sqrt(1.0 - zeta * zeta);
-  return force / k *
-         (1.0 - std::exp(-zeta * wn * t) *
-                    (std::cos(wd * t) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t)));
-}
+using test::step_response;  // tests/support/closed_forms.hpp
 
 class MassSpringDamper : public ::testing::TestWithParam<std::string> {};
 

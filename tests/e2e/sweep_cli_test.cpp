@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla::test {
@@ -21,15 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-// Unit step response of m x'' + c x' + k x = F (underdamped, from rest).
-double step_response(double t, double m, double c, double k, double force) {
-  const double wn = std::sqrt(k / m);
-  const double zeta = c / (2.0 * std::sqrt(k * m));
-  const double wd = wn * std::sqrt(1.0 - zeta * zeta);
-  return force / k *
-         (1.0 - std::exp(-zeta * wn * t) *
-                    (std::cos(wd * t) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t)));
-}
+using test::step_response;  // tests/support/closed_forms.hpp
 
 std::string msd() {
   return source_dir() + "/diagrams/examples/mass_spring_damper.json";

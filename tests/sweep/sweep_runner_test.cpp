@@ -18,6 +18,7 @@
 #include "framework/sweep_report.hpp"
 #include "framework/sweep_runner.hpp"
 #include "framework/sweep_spec.hpp"
+#include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla {
@@ -29,16 +30,7 @@ std::string example(const std::string& name) {
   return test::source_dir() + "/diagrams/examples/" + name + ".json";
 }
 
-// Unit step response of m x'' + c x' + k x = F (underdamped, from rest), as in
-// tests/e2e/examples_test.cpp.
-double step_response(double t, double m, double c, double k, double force) {
-  const double wn = std::sqrt(k / m);
-  const double zeta = c / (2.0 * std::sqrt(k * m));
-  const double wd = wn * std::sqrt(1.0 - zeta * zeta);
-  return force / k *
-         (1.0 - std::exp(-zeta * wn * t) *
-                    (std::cos(wd * t) + zeta / std::sqrt(1.0 - zeta * zeta) * std::sin(wd * t)));
-}
+using test::step_response;  // tests/support/closed_forms.hpp
 
 // The first (and largest) overshoot of that response, at t = pi / wd.
 double step_peak(double m, double c, double k, double force) {
