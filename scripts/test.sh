@@ -9,7 +9,10 @@ bash scripts/setup.sh
 if [[ "${1:-}" == "--sanitize" ]]; then
   export FLOTILLA_BUILD_DIR=${FLOTILLA_BUILD_DIR:-build-sanitize}
   flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-  bash scripts/build.sh -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags"
+  # -O1, as the sanitizers' authors advise: the instrumented code compiles in about half
+  # the time of -O3 and still runs fast enough.
+  bash scripts/build.sh -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
+    -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG"
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 elif [[ -n "${1:-}" ]]; then
