@@ -73,16 +73,20 @@ void move_into_place(const fs::path& from, const fs::path& to) {
 }
 
 void write_json_file(const fs::path& path, const Json& value) {
-  const fs::path partial = path.string() + ".partial";
+  write_file_atomically(path.string(), value.dump(2) + "\n");
+}
+
+}  // namespace
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const fs::path partial = path + ".partial";
   {
     std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << value.dump(2) << "\n";
+    out << text;
     if (!out) throw Error("cannot write '" + partial.string() + "'");
   }
   move_into_place(partial, path);
 }
-
-}  // namespace
 
 RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& settings,
                            const std::string& directory, const RunOptions& options) {

@@ -8,6 +8,10 @@
 
 namespace flotilla {
 
+// Writes `text` to `path` through `path.partial`, moved into place when complete, so that
+// a reader never sees half a file. Throws Error if it cannot.
+void write_file_atomically(const std::string& path, const std::string& text);
+
 // Builds the run.json document.
 Json run_report(const LoadedDiagram& diagram, const SolverSettings& settings,
                 const RunResult& result);

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "framework/error.hpp"
 #include "framework/format.hpp"
+#include "framework/run_output.hpp"
 
 namespace flotilla {
 
@@ -24,12 +24,6 @@ std::string csv_field(const std::string& text) {
   return out + "\"";
 }
 
-std::string value_text(const Json& v) {
-  if (v.is_number()) return format_number(v.get<double>());
-  if (v.is_string()) return v.get<std::string>();
-  return v.dump();
-}
-
 // The metric columns in order of first appearance over the cases (in case order).
 std::vector<std::string> metric_columns(const std::vector<CaseResult>& results) {
   std::vector<std::string> columns;
@@ -43,18 +37,6 @@ double find_metric(const CaseResult& r, const std::string& name) {
   for (const auto& [n, v] : r.metrics)
     if (n == name) return v;
   return std::nan("");
-}
-
-void write_text(const fs::path& path, const std::string& text) {
-  const fs::path partial = path.string() + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw Error("cannot write '" + partial.string() + "'");
-  }
-  std::error_code ec;
-  fs::rename(partial, path, ec);
-  if (ec) throw Error("cannot move '" + partial.string() + "' to '" + path.string() + "'");
 }
 
 }  // namespace
@@ -74,7 +56,7 @@ std::string cases_csv(const SweepSpec& spec, const std::vector<SweepCase>& cases
     const CaseResult& r = results[i];
     out << c.index << "," << (r.completed ? "completed" : "failed");
     for (const auto& [name, choice] : c.variants) out << "," << csv_field(choice);
-    for (const auto& [name, value] : c.parameters) out << "," << csv_field(value_text(value));
+    for (const auto& [name, value] : c.parameters) out << "," << csv_field(sweep_value_text(value));
     if (c.seed) out << "," << *c.seed;
     for (const std::string& m : metrics) {
       const double v = find_metric(r, m);
@@ -188,10 +170,10 @@ void write_sweep_outputs(const std::string& directory, const SweepSpec& spec,
   fs::create_directories(directory, ec);
   if (ec) throw Error("cannot create output directory '" + directory + "': " + ec.message());
   const fs::path dir(directory);
-  write_text(dir / "cases.csv", cases_csv(spec, cases, results));
+  write_file_atomically((dir / "cases.csv").string(), cases_csv(spec, cases, results));
   const Json summary = sweep_summary(spec, cases, results);
-  write_text(dir / "summary.json", summary.dump(2) + "\n");
-  write_text(dir / "summary.md", summary_markdown(spec, summary));
+  write_file_atomically((dir / "summary.json").string(), summary.dump(2) + "\n");
+  write_file_atomically((dir / "summary.md").string(), summary_markdown(spec, summary));
   long failed = 0, steps = 0;
   double case_seconds = 0.0;
   for (const CaseResult& r : results) {
@@ -203,7 +185,7 @@ void write_sweep_outputs(const std::string& directory, const SweepSpec& spec,
                     {"cases", cases.size()},        {"failed", failed},
                     {"ranks", info.ranks},          {"wall_seconds", info.wall_seconds},
                     {"case_seconds", case_seconds}, {"steps", steps}};
-  write_text(dir / "sweep.json", run.dump(2) + "\n");
+  write_file_atomically((dir / "sweep.json").string(), run.dump(2) + "\n");
 }
 
 }  // namespace flotilla

@@ -255,13 +255,13 @@ class SweepParser {
   std::string file_;
 };
 
-std::string value_text(const Json& v) {
+}  // namespace
+
+std::string sweep_value_text(const Json& v) {
   if (v.is_number()) return format_number(v.get<double>());
   if (v.is_string()) return v.get<std::string>();
   return v.dump();
 }
-
-}  // namespace
 
 SweepSpec load_sweep(const std::string& path) {
   const Json root = read_json_file(path);
@@ -272,7 +272,7 @@ std::string SweepCase::group_key() const {
   std::string key;
   for (const auto& [name, choice] : variants) key += (key.empty() ? "" : " ") + name + "=" + choice;
   for (const auto& [name, value] : parameters)
-    key += (key.empty() ? "" : " ") + name + "=" + value_text(value);
+    key += (key.empty() ? "" : " ") + name + "=" + sweep_value_text(value);
   return key;
 }
 

@@ -64,6 +64,10 @@ struct SweepCase {
 
 std::vector<SweepCase> expand_cases(const SweepSpec& spec);
 
+// A swept value as group keys and cases.csv write it: a number in shortest round-trip
+// form, a string as it is, anything else as JSON.
+std::string sweep_value_text(const Json& value);
+
 // Hard limit on the number of cases (a typo such as "count": 1e9 must not hang).
 inline constexpr long kMaxSweepCases = 1000000;
 
