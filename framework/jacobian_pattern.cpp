@@ -35,13 +35,8 @@ class PortDependencies {
       ports += static_cast<int>(blocks[b].block->output_ports().size());
     }
     deps_.resize(ports);
-    owner_.assign(system.signal_size(), -1);
-    for (std::size_t b = 0; b < blocks.size(); ++b) {
-      const auto& outs = blocks[b].block->output_ports();
-      for (std::size_t p = 0; p < outs.size(); ++p)
-        for (int k = 0; k < outs[p].width; ++k)
-          owner_[blocks[b].output_offsets[p] + k] = port_base_[b] + static_cast<int>(p);
-    }
+    for (const OutputStep& w : system.signal_writers())
+      owner_.push_back(w.block < 0 ? -1 : port_base_[w.block] + w.port);
     for (const OutputStep& step : system.execution_order()) {
       const int count = static_cast<int>(blocks[step.block].block->output_ports().size());
       if (step.port >= 0) {
@@ -82,7 +77,7 @@ class PortDependencies {
   const System& system_;
   std::vector<int> port_base_;
   std::vector<StateSet> deps_;
-  std::vector<int> owner_;  // per signal element: the output port that writes it
+  std::vector<int> owner_;  // per signal element: the output port that writes it (port id)
 };
 
 }  // namespace

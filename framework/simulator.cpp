@@ -53,24 +53,15 @@ bool same_time(double a, double b) {
 std::vector<OutputStep> derivative_steps(const System& system,
                                          const std::vector<OutputStep>& steps) {
   const auto& blocks = system.blocks();
-  struct Port {
-    int block = -1;
-    int port = -1;
-  };
-  std::vector<Port> owner(static_cast<std::size_t>(system.signal_size()));
+  const std::vector<OutputStep> writer = system.signal_writers();
   std::vector<std::vector<char>> read(blocks.size());
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    const auto& outs = blocks[b].block->output_ports();
-    read[b].assign(outs.size(), 0);
-    for (std::size_t p = 0; p < outs.size(); ++p)
-      for (int k = 0; k < outs[p].width; ++k)
-        owner[blocks[b].output_offsets[p] + k] = {static_cast<int>(b), static_cast<int>(p)};
-  }
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    read[b].assign(blocks[b].block->output_ports().size(), 0);
   auto mark_input = [&](int b, int i) {
     const SystemBlock& sb = blocks[b];
     for (int k = 0; k < sb.block->input_ports()[i].width; ++k) {
-      const Port& o = owner[sb.input_offsets[i] + k];
-      if (o.block >= 0) read[o.block][o.port] = 1;
+      const OutputStep& w = writer[sb.input_offsets[i] + k];
+      if (w.block >= 0) read[w.block][w.port] = 1;
     }
   };
   for (std::size_t b = 0; b < blocks.size(); ++b)

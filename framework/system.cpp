@@ -112,6 +112,18 @@ std::string structural_difference(const SystemBlock& a, const SystemBlock& b) {
 
 }  // namespace
 
+std::vector<OutputStep> System::signal_writers() const {
+  std::vector<OutputStep> writers(static_cast<std::size_t>(signal_size_), OutputStep{-1, -1});
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const auto& outs = blocks_[b].block->output_ports();
+    for (std::size_t p = 0; p < outs.size(); ++p)
+      for (int k = 0; k < outs[p].width; ++k)
+        writers[static_cast<std::size_t>(blocks_[b].output_offsets[p] + k)] = {static_cast<int>(b),
+                                                                               static_cast<int>(p)};
+  }
+  return writers;
+}
+
 void System::take_blocks_from(System&& other) {
   if (other.blocks_.size() != blocks_.size())
     throw DiagramError("the diagram has " + std::to_string(other.blocks_.size()) +

@@ -62,6 +62,10 @@ class System {
   // Every output port by its name "block.port" (subsystem ports included).
   const std::map<std::string, SignalSlice>& signals() const { return signal_names_; }
 
+  // For each element of the signal buffer, the block and output port that write it
+  // (block -1 for an element no port writes).
+  std::vector<OutputStep> signal_writers() const;
+
   // Takes the blocks of `other`, a build of the same diagram with other parameter values,
   // keeping this System's structure (buffers, offsets, execution order): what a sweep does
   // between cases. Throws DiagramError naming the first block whose structure (type,
