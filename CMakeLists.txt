@@ -42,17 +42,32 @@ if(FLOTILLA_WERROR)
   target_compile_options(flotilla_warnings INTERFACE -Werror)
 endif()
 
-# The engine.
-file(GLOB FLOTILLA_FRAMEWORK_SOURCES CONFIGURE_DEPENDS framework/*.cpp)
-add_library(flotilla_framework STATIC ${FLOTILLA_FRAMEWORK_SOURCES})
-target_include_directories(flotilla_framework PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(flotilla_framework
+# The framework in three layers, each its own library, dependencies pointing one way
+# (studies -> io -> engine; docs/architecture.md). tests/layering/check_layers.cmake fails
+# the build's test suite if a file includes a layer above its own.
+#  engine:  blocks, the built System, the builder, registry, simulator and integrators.
+file(GLOB FLOTILLA_ENGINE_SOURCES CONFIGURE_DEPENDS framework/engine/*.cpp)
+add_library(flotilla_engine STATIC ${FLOTILLA_ENGINE_SOURCES})
+target_include_directories(flotilla_engine PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(flotilla_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
          SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunlinsolspgmr_shared
          SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixdense_shared
          SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunnonlinsolfixedpoint_shared
   PRIVATE flotilla_warnings)
+#  io:      JSON diagrams (reading, parameters and expressions, the loader), CSV, run.json,
+#           describe and graph.
+file(GLOB FLOTILLA_IO_SOURCES CONFIGURE_DEPENDS framework/io/*.cpp)
+add_library(flotilla_io STATIC ${FLOTILLA_IO_SOURCES})
+target_link_libraries(flotilla_io PUBLIC flotilla_engine PRIVATE flotilla_warnings)
+#  studies: a run into a directory with its metrics, comparisons, figures and sweeps.
+file(GLOB FLOTILLA_STUDIES_SOURCES CONFIGURE_DEPENDS framework/studies/*.cpp)
+add_library(flotilla_studies STATIC ${FLOTILLA_STUDIES_SOURCES})
+target_link_libraries(flotilla_studies PUBLIC flotilla_io PRIVATE flotilla_warnings)
+# All three, for the command line, the tests and the benchmark.
+add_library(flotilla_framework INTERFACE)
+target_link_libraries(flotilla_framework INTERFACE flotilla_studies)
 
 # Physical models, independent of the engine.
 file(GLOB FLOTILLA_MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
@@ -66,7 +81,7 @@ endif()
 # The block library: an object library, so that every block's static registration is linked.
 file(GLOB_RECURSE FLOTILLA_BLOCK_SOURCES CONFIGURE_DEPENDS blocks/*.cpp)
 add_library(flotilla_blocks OBJECT ${FLOTILLA_BLOCK_SOURCES})
-target_link_libraries(flotilla_blocks PUBLIC flotilla_framework PRIVATE flotilla_warnings)
+target_link_libraries(flotilla_blocks PUBLIC flotilla_engine PRIVATE flotilla_warnings)
 if(TARGET flotilla_models)
   target_link_libraries(flotilla_blocks PUBLIC flotilla_models)
 endif()
@@ -75,7 +90,7 @@ endif()
 file(GLOB FLOTILLA_GENERATOR_SOURCES CONFIGURE_DEPENDS generators/*.cpp)
 if(FLOTILLA_GENERATOR_SOURCES)
   add_library(flotilla_generators STATIC ${FLOTILLA_GENERATOR_SOURCES})
-  target_link_libraries(flotilla_generators PUBLIC flotilla_framework PRIVATE flotilla_warnings)
+  target_link_libraries(flotilla_generators PUBLIC flotilla_engine PRIVATE flotilla_warnings)
 endif()
 
 # The command line.

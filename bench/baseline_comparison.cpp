@@ -9,8 +9,8 @@
 #include "bench/baseline/formation_baseline.hpp"
 #include "bench/null_sink.hpp"
 #include "bench/timing.hpp"
-#include "framework/json_loader.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/json_loader.hpp"
 
 namespace flotilla::bench {
 

@@ -5,7 +5,7 @@
 
 #include "bench/baseline_comparison.hpp"
 #include "bench/scaling.hpp"
-#include "framework/error.hpp"
+#include "framework/engine/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"flotilla_bench: diagram against hand-fused baseline, and formation scaling"};

@@ -1,6 +1,6 @@
 #pragma once
 // A sink that keeps only the row count: a benchmark measures the simulation, not the disk.
-#include "framework/signal_sink.hpp"
+#include "framework/engine/signal_sink.hpp"
 
 namespace flotilla::bench {
 

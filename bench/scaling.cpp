@@ -7,8 +7,8 @@
 
 #include "bench/null_sink.hpp"
 #include "bench/timing.hpp"
-#include "framework/json_loader.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/json_loader.hpp"
 #include "generators/formation.hpp"
 
 namespace flotilla::bench {

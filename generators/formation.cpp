@@ -6,10 +6,10 @@
 #include <sstream>
 #include <system_error>
 
-#include "framework/error.hpp"
-#include "framework/format.hpp"
-#include "framework/random.hpp"
-#include "framework/solver_settings.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+#include "framework/engine/random.hpp"
+#include "framework/engine/solver_settings.hpp"
 
 namespace flotilla::generators {
 

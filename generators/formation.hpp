@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/params.hpp"
+#include "framework/engine/params.hpp"
 
 namespace flotilla::generators {
 

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <initializer_list>
 
-#include "framework/error.hpp"
-#include "framework/format.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
 
 namespace flotilla::models {
 

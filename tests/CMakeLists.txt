@@ -47,3 +47,9 @@ if(FLOTILLA_CLANG_FORMAT)
   add_test(NAME style.clang_format
            COMMAND ${FLOTILLA_CLANG_FORMAT} --dry-run --Werror ${FLOTILLA_FORMATTED_SOURCES})
 endif()
+
+# The framework's layers (engine <- io <- studies) and the blocks' dependence on the engine
+# alone: an include against them fails this test.
+add_test(NAME layering.includes_point_one_way
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)

@@ -4,7 +4,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "framework/error.hpp"
+#include "framework/engine/error.hpp"
 
 #ifdef FLOTILLA_HAVE_MPI
 #include <mpi.h>

@@ -5,7 +5,7 @@
 #include <memory>
 #include <vector>
 
-#include "framework/sweep_runner.hpp"
+#include "framework/studies/sweep_runner.hpp"
 
 namespace flotilla::cli {
 

@@ -9,11 +9,11 @@
 #include "apps/flotilla/options.hpp"
 #include "apps/flotilla/progress.hpp"
 #include "apps/flotilla/sweep_command.hpp"
-#include "framework/comparison.hpp"
-#include "framework/describe.hpp"
-#include "framework/error.hpp"
-#include "framework/registry.hpp"
-#include "framework/run_output.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/registry.hpp"
+#include "framework/io/describe.hpp"
+#include "framework/studies/comparison.hpp"
+#include "framework/studies/run_directory.hpp"
 
 namespace {
 
@@ -150,7 +150,7 @@ int blocks_command(const std::string& only) {
                "    param width : integer = 1\n"
                "Outport  [subsystem]  exports an output of a subsystem file\n"
                "    param width : integer = 1\n";
-  if (!found && !only.empty()) throw flotilla::DiagramError("unknown block type '" + only + "'");
+  if (!found && !only.empty()) throw flotilla::DiagramError(registry.unknown_type_message(only));
   return 0;
 }
 

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "framework/error.hpp"
+#include "framework/engine/error.hpp"
 
 namespace flotilla::cli {
 

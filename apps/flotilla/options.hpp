@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/json_loader.hpp"
-#include "framework/solver_settings.hpp"
+#include "framework/engine/solver_settings.hpp"
+#include "framework/io/json_loader.hpp"
 #include "generators/formation.hpp"
 
 namespace flotilla::cli {

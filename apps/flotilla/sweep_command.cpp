@@ -7,10 +7,10 @@
 #include <iostream>
 
 #include "apps/flotilla/case_distribution.hpp"
-#include "framework/error.hpp"
-#include "framework/sweep_report.hpp"
-#include "framework/sweep_runner.hpp"
-#include "framework/sweep_spec.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/studies/sweep_report.hpp"
+#include "framework/studies/sweep_runner.hpp"
+#include "framework/studies/sweep_spec.hpp"
 
 namespace flotilla::cli {
 

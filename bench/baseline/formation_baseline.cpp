@@ -7,7 +7,7 @@
 #include <memory>
 #include <numbers>
 
-#include "framework/random.hpp"
+#include "framework/engine/random.hpp"
 #include "models/gauss_markov.hpp"
 
 namespace flotilla::bench {

@@ -16,9 +16,9 @@
 #include <string>
 #include <vector>
 
-#include "framework/integrator.hpp"
-#include "framework/run_stats.hpp"
-#include "framework/solver_settings.hpp"
+#include "framework/engine/integrator.hpp"
+#include "framework/engine/run_stats.hpp"
+#include "framework/engine/solver_settings.hpp"
 #include "models/cybership2.hpp"
 
 namespace flotilla::bench {

@@ -7,9 +7,9 @@
 #include <cmath>
 #include <string>
 
-#include "framework/error.hpp"
-#include "framework/format.hpp"
-#include "framework/params.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+#include "framework/engine/params.hpp"
 
 namespace flotilla::blocks::control::detail {
 

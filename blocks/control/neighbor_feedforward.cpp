@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "blocks/control/control_params.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 #include "models/rotation.hpp"
 
 namespace flotilla::blocks {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "blocks/control/control_params.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -1,7 +1,7 @@
 #include "blocks/control/virtual_law.hpp"
 
 #include "blocks/control/control_params.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 
 #include "blocks/generic/param_helpers.hpp"
-#include "framework/random.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/random.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

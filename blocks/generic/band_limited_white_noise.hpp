@@ -2,8 +2,8 @@
 #include <Eigen/Core>
 #include <cstdint>
 
-#include "framework/block.hpp"
-#include "framework/sample_time.hpp"
+#include "framework/engine/block.hpp"
+#include "framework/engine/sample_time.hpp"
 
 namespace flotilla::blocks {
 

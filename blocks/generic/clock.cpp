@@ -1,6 +1,6 @@
 #include "blocks/generic/clock.hpp"
 
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

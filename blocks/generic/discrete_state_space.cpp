@@ -1,7 +1,7 @@
 #include "blocks/generic/discrete_state_space.hpp"
 
 #include "blocks/generic/state_space.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -1,7 +1,7 @@
 #include "blocks/generic/gain.hpp"
 
 #include "blocks/generic/param_helpers.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "framework/block.hpp"
+#include "framework/engine/block.hpp"
 
 namespace flotilla::blocks {
 

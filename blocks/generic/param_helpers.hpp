@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "framework/format.hpp"
-#include "framework/params.hpp"
+#include "framework/engine/format.hpp"
+#include "framework/engine/params.hpp"
 
 namespace flotilla::blocks::detail {
 

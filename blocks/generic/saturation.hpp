@@ -1,7 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "framework/block.hpp"
+#include "framework/engine/block.hpp"
 
 namespace flotilla::blocks {
 

@@ -1,7 +1,7 @@
 #include "blocks/generic/sine.hpp"
 
 #include "blocks/generic/param_helpers.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "framework/block.hpp"
+#include "framework/engine/block.hpp"
 
 namespace flotilla::blocks {
 

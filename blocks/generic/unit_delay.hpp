@@ -1,8 +1,8 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "framework/block.hpp"
-#include "framework/sample_time.hpp"
+#include "framework/engine/block.hpp"
+#include "framework/engine/sample_time.hpp"
 
 namespace flotilla::blocks {
 

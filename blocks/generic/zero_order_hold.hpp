@@ -1,6 +1,6 @@
 #pragma once
-#include "framework/block.hpp"
-#include "framework/sample_time.hpp"
+#include "framework/engine/block.hpp"
+#include "framework/engine/sample_time.hpp"
 
 namespace flotilla::blocks {
 

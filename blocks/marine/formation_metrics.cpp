@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "blocks/generic/param_helpers.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -1,7 +1,7 @@
 #include "blocks/marine/kinematics_3dof.hpp"
 
 #include "blocks/marine/marine_params.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 #include "models/cybership2.hpp"
 
 namespace flotilla::blocks {

@@ -3,7 +3,7 @@
 #include <Eigen/Cholesky>
 
 #include "blocks/marine/marine_params.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -1,7 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 
-#include "framework/block.hpp"
+#include "framework/engine/block.hpp"
 #include "models/cybership2.hpp"
 
 namespace flotilla::blocks {

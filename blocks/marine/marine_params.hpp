@@ -5,8 +5,8 @@
 #include <cmath>
 #include <string>
 
-#include "framework/error.hpp"
-#include "framework/format.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
 
 namespace flotilla::blocks::detail {
 

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "blocks/generic/param_helpers.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "blocks/generic/param_helpers.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 

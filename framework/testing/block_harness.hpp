@@ -9,7 +9,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "framework/block.hpp"
+#include "framework/engine/block.hpp"
 
 namespace flotilla::testing {
 

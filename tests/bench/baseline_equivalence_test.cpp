@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "bench/baseline/formation_baseline.hpp"
-#include "framework/json_loader.hpp"
-#include "framework/signal_sink.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/signal_sink.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla::bench {

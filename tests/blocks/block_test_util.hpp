@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
-#include "framework/error.hpp"
-#include "framework/params.hpp"
-#include "framework/registry.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/params.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla::testing {
 

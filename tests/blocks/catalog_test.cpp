@@ -5,7 +5,7 @@
 #include <set>
 #include <string>
 
-#include "framework/registry.hpp"
+#include "framework/engine/registry.hpp"
 
 namespace flotilla {
 namespace {

@@ -6,8 +6,8 @@
 
 #include "blocks/generic/band_limited_white_noise.hpp"
 #include "blocks/marine/gauss_markov.hpp"
-#include "framework/diagram_builder.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/diagram_builder.hpp"
+#include "framework/engine/simulator.hpp"
 #include "models/gauss_markov.hpp"
 
 namespace flotilla {

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "blocks/generic/band_limited_white_noise.hpp"
-#include "framework/random.hpp"
+#include "framework/engine/random.hpp"
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 

@@ -13,8 +13,8 @@
 #include "blocks/control/z_predictor.hpp"
 #include "blocks/generic/constant.hpp"
 #include "blocks/generic/integrator.hpp"
-#include "framework/diagram_builder.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/diagram_builder.hpp"
+#include "framework/engine/simulator.hpp"
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "framework/json_loader.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/json_loader.hpp"
 #include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 

@@ -7,8 +7,8 @@
 #include <cstdlib>
 #include <new>
 
-#include "framework/json_loader.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "framework/error.hpp"
-#include "framework/expression.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/io/expression.hpp"
 
 namespace flotilla {
 namespace {

@@ -6,9 +6,9 @@
 #include "blocks/generic/first_order_filter.hpp"
 #include "blocks/generic/gain.hpp"
 #include "blocks/generic/integrator.hpp"
-#include "framework/diagram_builder.hpp"
-#include "framework/error.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/diagram_builder.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/simulator.hpp"
 
 namespace flotilla {
 namespace {

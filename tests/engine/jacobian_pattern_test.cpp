@@ -12,10 +12,10 @@
 #include "blocks/generic/integrator.hpp"
 #include "blocks/generic/state_space.hpp"
 #include "blocks/generic/zero_order_hold.hpp"
-#include "framework/diagram_builder.hpp"
-#include "framework/jacobian_pattern.hpp"
-#include "framework/json_loader.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/diagram_builder.hpp"
+#include "framework/engine/jacobian_pattern.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla {

@@ -3,8 +3,8 @@
 
 #include <cmath>
 
-#include "framework/error.hpp"
-#include "framework/metrics.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/studies/metrics.hpp"
 
 namespace flotilla {
 namespace {

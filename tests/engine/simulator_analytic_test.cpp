@@ -5,8 +5,8 @@
 
 #include "blocks/generic/gain.hpp"
 #include "blocks/generic/integrator.hpp"
-#include "framework/diagram_builder.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/diagram_builder.hpp"
+#include "framework/engine/simulator.hpp"
 
 namespace flotilla {
 namespace {

@@ -21,8 +21,8 @@
 #include <typeinfo>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/json_loader.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/io/json_loader.hpp"
 
 namespace flotilla::error_tests {
 

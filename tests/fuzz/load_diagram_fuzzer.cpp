@@ -24,9 +24,9 @@
 #include <string>
 #include <system_error>
 
-#include "framework/describe.hpp"
-#include "framework/error.hpp"
-#include "framework/json_loader.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/io/describe.hpp"
+#include "framework/io/json_loader.hpp"
 
 #ifndef FLOTILLA_SOURCE_DIR
 #define FLOTILLA_SOURCE_DIR "."

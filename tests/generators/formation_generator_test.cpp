@@ -9,9 +9,9 @@
 #include <numbers>
 #include <set>
 
-#include "framework/error.hpp"
-#include "framework/json_loader.hpp"
-#include "framework/simulator.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/json_loader.hpp"
 #include "generators/formation.hpp"
 #include "tests/support/test_support.hpp"
 

@@ -7,7 +7,7 @@
 #include <fstream>
 #include <string>
 
-#include "framework/error.hpp"
+#include "framework/engine/error.hpp"
 #include "models/cybership2.hpp"
 #include "models/gauss_markov.hpp"
 #include "tests/blocks/block_test_util.hpp"

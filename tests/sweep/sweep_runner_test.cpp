@@ -13,11 +13,11 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/format.hpp"
-#include "framework/sweep_report.hpp"
-#include "framework/sweep_runner.hpp"
-#include "framework/sweep_spec.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+#include "framework/studies/sweep_report.hpp"
+#include "framework/studies/sweep_runner.hpp"
+#include "framework/studies/sweep_spec.hpp"
 #include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "framework/error.hpp"
-#include "framework/format.hpp"
-#include "framework/sweep_spec.hpp"
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+#include "framework/studies/sweep_spec.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla {

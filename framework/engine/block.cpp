@@ -1,0 +1,68 @@
+#include "framework/engine/block.hpp"
+
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+
+namespace flotilla {
+
+int Block::input_index(const std::string& name) const {
+  for (std::size_t i = 0; i < inputs_.size(); ++i)
+    if (inputs_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+int Block::output_index(const std::string& name) const {
+  for (std::size_t i = 0; i < outputs_.size(); ++i)
+    if (outputs_[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+void Block::initial_conditions(const Context&, VectorMap x0, VectorMap xd0) const {
+  x0.setZero();
+  xd0.setZero();
+}
+
+int Block::declare_input(std::string name, int width) {
+  if (width < 1) throw DiagramError("input port '" + name + "' must have width >= 1");
+  inputs_.push_back({std::move(name), width});
+  return static_cast<int>(inputs_.size()) - 1;
+}
+
+int Block::declare_output(std::string name, int width, bool direct_feedthrough) {
+  std::vector<int> all;
+  if (direct_feedthrough)
+    for (std::size_t i = 0; i < inputs_.size(); ++i) all.push_back(static_cast<int>(i));
+  return declare_output(std::move(name), width, std::move(all));
+}
+
+int Block::declare_output(std::string name, int width, std::vector<int> feedthrough_inputs) {
+  if (width < 1) throw DiagramError("output port '" + name + "' must have width >= 1");
+  for (int i : feedthrough_inputs)
+    if (i < 0 || i >= static_cast<int>(inputs_.size()))
+      throw std::logic_error("output '" + name + "' depends on undeclared input " +
+                             std::to_string(i) + " (declare inputs before outputs)");
+  outputs_.push_back({std::move(name), width, std::move(feedthrough_inputs)});
+  return static_cast<int>(outputs_.size()) - 1;
+}
+
+void Block::outputs(const Context& ctx) const {
+  if (!outputs_per_port_)
+    throw std::logic_error("a block must override outputs() or declare its outputs per port");
+  for (int p = 0; p < static_cast<int>(outputs_.size()); ++p) output(ctx, p);
+}
+
+void Block::output(const Context&, int) const {
+  throw std::logic_error("a block that declares outputs per port must override output()");
+}
+
+void Block::declare_discrete_state(int size, SampleTime sample_time) {
+  if (!(sample_time.period > 0.0))
+    throw DiagramError("sample period must be positive, got " + format_number(sample_time.period));
+  if (!(sample_time.offset >= 0.0) || !(sample_time.offset < sample_time.period))
+    throw DiagramError("sample offset must be in [0, period), got " +
+                       format_number(sample_time.offset));
+  discrete_states_ = size;
+  sample_time_ = sample_time;
+}
+
+}  // namespace flotilla

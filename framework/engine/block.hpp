@@ -1,0 +1,108 @@
+#pragma once
+// A leaf block: const structure (ports, state sizes, sample time, feedthrough)
+// declared in its constructor, and the computations on values it is handed in a
+// Context it does not own (Drake's separation of structure from values).
+//
+// A block computes:
+//   outputs(ctx)               y = g(t, x, xd, u)         every output of the block
+//   derivatives(ctx, xdot)     xdot = f(t, x, xd, u)      blocks with continuous state
+//   update(ctx, xd_next)       xd+ = h(t, x, xd, u)       discrete blocks, at their sample hits
+//   initial_conditions(ctx, x0, xd0)                      once, before the first step
+//
+// Outputs of a discrete block (one with a sample time) are computed only at its
+// sample hits and held in between, as in Simulink; an output declared without
+// direct feedthrough must not read the inputs in outputs().
+//
+// Most blocks compute all their outputs together in outputs(). A block whose
+// outputs differ in feedthrough (a plant that outputs its state and also a signal
+// computed from its inputs) calls declare_outputs_per_port() and implements
+// output(ctx, port) instead: the diagram then schedules each port on its own, so
+// that wiring the state output back to the inputs is no algebraic loop.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/engine/context.hpp"
+#include "framework/engine/sample_time.hpp"
+
+namespace flotilla {
+
+struct InputPort {
+  std::string name;
+  int width = 1;
+};
+
+// Which of a block's own continuous states each of its state derivatives reads: the
+// block-local part of the Jacobian's sparsity pattern (the inputs' part comes from the
+// wiring). Declaring less than the block reads makes the sparse solver's Jacobian wrong.
+enum class StateCoupling {
+  kDense,     // derivative i may read every state of the block (the default)
+  kDiagonal,  // derivative i reads state i only (e.g. x_dot = -x / T + u, element-wise)
+  kNone,      // the derivatives read no state of the block (x_dot = g(u): integrators)
+};
+
+struct OutputPort {
+  std::string name;
+  int width = 1;
+  // The inputs this output reads at the same instant (its direct feedthrough), by index.
+  std::vector<int> feedthrough_inputs;
+  bool direct_feedthrough() const { return !feedthrough_inputs.empty(); }
+};
+
+class Block {
+ public:
+  virtual ~Block() = default;
+  Block(const Block&) = delete;
+  Block& operator=(const Block&) = delete;
+
+  const std::vector<InputPort>& input_ports() const { return inputs_; }
+  const std::vector<OutputPort>& output_ports() const { return outputs_; }
+  int continuous_state_size() const { return continuous_states_; }
+  int discrete_state_size() const { return discrete_states_; }
+  const std::optional<SampleTime>& sample_time() const { return sample_time_; }
+  bool is_discrete() const { return sample_time_.has_value(); }
+  // True when initial_conditions() reads the inputs (e.g. a filter that starts at its input).
+  bool initial_state_from_inputs() const { return initial_state_from_inputs_; }
+  StateCoupling state_coupling() const { return state_coupling_; }
+
+  // Index of a port by name, or -1.
+  int input_index(const std::string& name) const;
+  int output_index(const std::string& name) const;
+
+  // Computes every output port. Per-port blocks need not override it.
+  virtual void outputs(const Context& ctx) const;
+  // Computes one output port; only called for blocks that declared outputs per port.
+  virtual void output(const Context& ctx, int port) const;
+  bool outputs_per_port() const { return outputs_per_port_; }
+  virtual void derivatives(const Context& /*ctx*/, VectorMap /*xdot*/) const {}
+  virtual void update(const Context& /*ctx*/, VectorMap /*xd_next*/) const {}
+  // Default: all states start at zero. Inputs are valid here only for blocks that
+  // declared initial_state_from_inputs(); the simulator orders its initialisation
+  // pass so that they are.
+  virtual void initial_conditions(const Context& ctx, VectorMap x0, VectorMap xd0) const;
+
+ protected:
+  Block() = default;
+  int declare_input(std::string name, int width);
+  // direct_feedthrough: the output reads all inputs (true) or none (false).
+  int declare_output(std::string name, int width, bool direct_feedthrough);
+  // The output reads exactly the inputs listed (by index; declare those inputs first).
+  int declare_output(std::string name, int width, std::vector<int> feedthrough_inputs);
+  void declare_outputs_per_port() { outputs_per_port_ = true; }
+  void declare_continuous_state(int size) { continuous_states_ = size; }
+  void declare_discrete_state(int size, SampleTime sample_time);
+  void declare_initial_state_from_inputs() { initial_state_from_inputs_ = true; }
+  void declare_state_coupling(StateCoupling coupling) { state_coupling_ = coupling; }
+
+ private:
+  std::vector<InputPort> inputs_;
+  std::vector<OutputPort> outputs_;
+  int continuous_states_ = 0;
+  int discrete_states_ = 0;
+  std::optional<SampleTime> sample_time_;
+  bool initial_state_from_inputs_ = false;
+  StateCoupling state_coupling_ = StateCoupling::kDense;
+  bool outputs_per_port_ = false;
+};
+
+}  // namespace flotilla

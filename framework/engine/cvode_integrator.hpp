@@ -1,0 +1,62 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "framework/engine/integrator.hpp"
+
+struct _generic_N_Vector;
+struct _generic_SUNLinearSolver;
+struct _generic_SUNMatrix;
+struct _generic_SUNNonlinearSolver;
+struct _SUNContext;
+
+namespace flotilla {
+
+// SUNDIALS CVODE (6.4): BDF or Adams with the linear solver of the settings.
+class CvodeIntegrator final : public Integrator {
+ public:
+  CvodeIntegrator(const SolverSettings& settings, OdeSystem& system, int size);
+  ~CvodeIntegrator() override;
+  CvodeIntegrator(const CvodeIntegrator&) = delete;
+  CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
+
+  void reset(double t, std::span<const double> x) override;
+  void advance(double tout, double tstop, std::span<double> x) override;
+  void collect(RunStats& stats) const override;
+
+  // Called by CVODE's error handler.
+  void record_error(const char* function, const char* message);
+  // Called by CVODE: the right-hand side, and the sparse Jacobian by grouped differences.
+  int rhs(double t, const double* x, double* xdot) { return system_.rhs(t, x, xdot); }
+  int sparse_jacobian(double t, _generic_N_Vector* y, _generic_N_Vector* fy,
+                      _generic_SUNMatrix* jacobian, _generic_N_Vector* y_perturbed,
+                      _generic_N_Vector* f_perturbed);
+
+ private:
+  void check(int flag, const char* call) const;
+  void add_counters(RunStats& stats) const;
+  void attach_linear_solver();
+
+  SolverSettings settings_;
+  OdeSystem& system_;
+  int size_;
+  LinearSolver linear_solver_kind_ = LinearSolver::kNone;
+  bool initialized_ = false;
+  bool advanced_since_reset_ = false;  // CVode ran since the last (re)initialisation
+  _SUNContext* context_ = nullptr;
+  _generic_N_Vector* y_ = nullptr;
+  _generic_SUNMatrix* matrix_ = nullptr;
+  _generic_SUNLinearSolver* linear_solver_ = nullptr;
+  _generic_SUNNonlinearSolver* nonlinear_solver_ = nullptr;
+  void* memory_ = nullptr;
+  // The sparse solver's pattern and column groups, and its work space (allocated once).
+  const SparsityPattern* pattern_ = nullptr;
+  ColumnGroups groups_;
+  _generic_N_Vector* error_weights_ = nullptr;
+  std::vector<double> increments_;
+  long sparse_jacobian_rhs_ = 0;  // right-hand sides spent on sparse Jacobians (all segments)
+  RunStats before_reset_;         // counters of the segments before the last CVodeReInit
+  std::string last_error_;
+};
+
+}  // namespace flotilla

@@ -1,0 +1,43 @@
+#pragma once
+// The integrators the Simulator drives: CVODE (BDF or Adams) and fixed-step RK4.
+#include <memory>
+#include <span>
+
+#include "framework/engine/run_stats.hpp"
+#include "framework/engine/solver_settings.hpp"
+#include "framework/engine/sparsity_pattern.hpp"
+
+namespace flotilla {
+
+// The ODE x_dot = f(t, x). rhs returns 0 on success and 1 when xdot is not finite
+// (a recoverable failure: the integrator may retry with a smaller step).
+class OdeSystem {
+ public:
+  virtual ~OdeSystem() = default;
+  virtual int rhs(double t, const double* x, double* xdot) = 0;
+  // The sparsity pattern of d(xdot)/dx, for the sparse direct solver; nullptr when the
+  // system cannot say (the sparse solver then refuses to start).
+  virtual const SparsityPattern* jacobian_pattern() { return nullptr; }
+};
+
+// The linear solver `settings` asks for, with kAutomatic resolved for a system of `size`
+// states whose Jacobian has `pattern` (nullptr: unknown): see solver_settings.hpp.
+LinearSolver resolve_linear_solver(const SolverSettings& settings, int size,
+                                   const SparsityPattern* pattern);
+
+class Integrator {
+ public:
+  virtual ~Integrator() = default;
+  // (Re)starts the integration at (t, x): at the start and after each discrete hit.
+  virtual void reset(double t, std::span<const double> x) = 0;
+  // Integrates to tout, never stepping past tstop (>= tout), and writes x(tout).
+  // Throws SolverError with the time and the solver's reason on failure.
+  virtual void advance(double tout, double tstop, std::span<double> x) = 0;
+  // Adds this integrator's counters over its whole life (all resets) to stats.
+  virtual void collect(RunStats& stats) const = 0;
+};
+
+std::unique_ptr<Integrator> make_integrator(const SolverSettings& settings, OdeSystem& system,
+                                            int size);
+
+}  // namespace flotilla

@@ -1,0 +1,70 @@
+#include "framework/engine/registry.hpp"
+
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+
+namespace flotilla {
+
+Registry& Registry::global() {
+  static Registry registry;
+  return registry;
+}
+
+bool Registry::add(BlockType type) {
+  const std::string name = type.name;
+  if (!types_.emplace(name, std::move(type)).second)
+    throw std::logic_error("block type '" + name + "' registered twice");
+  return true;
+}
+
+const BlockType* Registry::find(const std::string& name) const {
+  auto it = types_.find(name);
+  return it == types_.end() ? nullptr : &it->second;
+}
+
+std::vector<const BlockType*> Registry::all() const {
+  std::vector<const BlockType*> out;
+  for (const auto& [name, type] : types_) out.push_back(&type);
+  return out;
+}
+
+namespace {
+
+std::string join_names(const std::vector<ParamDoc>& params) {
+  std::vector<std::string> names;
+  for (const auto& p : params) names.push_back(p.name);
+  return join_or_none(names);
+}
+
+}  // namespace
+
+std::string Registry::unknown_type_message(const std::string& type_name) const {
+  std::vector<std::string> known;
+  for (const auto& [name, t] : types_) known.push_back(name);
+  known.insert(known.end(), {"Inport", "Outport"});
+  return "unknown block type '" + type_name + "' (known types: " + join_or_none(known) +
+         "; `flotilla blocks` lists them)";
+}
+
+std::unique_ptr<Block> Registry::make(const std::string& type_name, const Params& params) const {
+  const BlockType* type = find(type_name);
+  if (type == nullptr) throw DiagramError(params.where() + ": " + unknown_type_message(type_name));
+  for (const auto& [key, value] : params.values().items()) {
+    bool known = false;
+    for (const auto& p : type->params) known = known || p.name == key;
+    if (!known)
+      throw DiagramError(params.where() + "/" + key + ": unknown parameter '" + key +
+                         "' for block type " + type_name +
+                         " (it takes: " + join_names(type->params) + ")");
+  }
+  try {
+    return type->make(params);
+  } catch (const DiagramError& e) {
+    const std::string what = e.what();
+    // Errors raised by a block constructor do not know the file; add it.
+    if (what.rfind(params.where(), 0) == 0) throw;
+    throw DiagramError(params.where() + ": " + type_name + ": " + what);
+  }
+}
+
+}  // namespace flotilla

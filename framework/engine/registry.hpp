@@ -1,0 +1,75 @@
+#pragma once
+// The block registry: every block type by name, with the documentation of its
+// parameters and ports (what `flotilla blocks` prints) and a factory that makes
+// the block from its parameters.
+//
+// A block family registers its types from its own .cpp file:
+//
+//   FLOTILLA_REGISTER_BLOCK(gain, {
+//       .name = "Gain", .category = "math", .summary = "y = K u",
+//       .params = {{"gain", "number | matrix", "", "the gain K"}},
+//       .inputs = {{"u", "n", "input"}}, .outputs = {{"y", "rows of K", "K u"}},
+//       .make = [](const Params& p) { return std::make_unique<Gain>(p.matrix("gain")); }});
+//
+// Block libraries are linked as object libraries, so these static registrations
+// are never dropped by the linker.
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "framework/engine/block.hpp"
+#include "framework/engine/params.hpp"
+
+namespace flotilla {
+
+struct ParamDoc {
+  std::string name;
+  std::string type;           // "number", "vector", "matrix", "integer", "string", ...
+  std::string default_value;  // empty: the parameter is required
+  std::string doc;
+};
+
+struct PortDoc {
+  std::string name;
+  std::string width;  // a number or how it follows from the parameters
+  std::string doc;
+};
+
+struct BlockType {
+  std::string name;
+  std::string category;
+  std::string summary;
+  std::vector<ParamDoc> params;
+  std::vector<PortDoc> inputs;
+  std::vector<PortDoc> outputs;
+  std::function<std::unique_ptr<Block>(const Params&)> make;
+};
+
+class Registry {
+ public:
+  static Registry& global();
+
+  bool add(BlockType type);
+  const BlockType* find(const std::string& name) const;
+  std::vector<const BlockType*> all() const;  // sorted by name
+
+  // Makes a block of `type` from `params`. Throws DiagramError for an unknown type, an
+  // unknown parameter (naming those the type takes) or a bad value (naming its path).
+  std::unique_ptr<Block> make(const std::string& type, const Params& params) const;
+
+  // "unknown block type 'X' (known types: ...; `flotilla blocks` lists them)".
+  std::string unknown_type_message(const std::string& type_name) const;
+
+ private:
+  std::map<std::string, BlockType> types_;
+};
+
+}  // namespace flotilla
+
+#define FLOTILLA_REGISTER_BLOCK(ident, ...)                                  \
+  namespace {                                                                \
+  const bool ident##_registered =                                            \
+      ::flotilla::Registry::global().add(::flotilla::BlockType __VA_ARGS__); \
+  }

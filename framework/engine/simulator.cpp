@@ -1,0 +1,309 @@
+#include "framework/engine/simulator.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+#include "framework/engine/jacobian_pattern.hpp"
+
+namespace flotilla {
+
+std::string to_string(RunResult::Status status) {
+  switch (status) {
+    case RunResult::Status::kCompleted:
+      return "completed";
+    case RunResult::Status::kFailed:
+      return "failed";
+    case RunResult::Status::kInterrupted:
+      return "interrupted";
+  }
+  return "?";
+}
+
+namespace {
+
+// Two event times closer than this are one event (the output grid and a sample hit
+// computed from different integers may differ in the last bits).
+bool same_time(double a, double b) {
+  return std::fabs(a - b) <= 1e-12 * std::max({1.0, std::fabs(a), std::fabs(b)});
+}
+
+// The steps of `steps` (continuous blocks, in execution order) whose outputs some state
+// derivative reads, directly or through other outputs: walking backwards from the inputs
+// of the blocks with state, a step is kept when one of its ports is read, and then the
+// inputs it feeds through are read too. A step that computes all its block's ports reads
+// the inputs of every port.
+std::vector<OutputStep> derivative_steps(const System& system,
+                                         const std::vector<OutputStep>& steps) {
+  const auto& blocks = system.blocks();
+  const std::vector<OutputStep> writer = system.signal_writers();
+  std::vector<std::vector<char>> read(blocks.size());
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    read[b].assign(blocks[b].block->output_ports().size(), 0);
+  auto mark_input = [&](int b, int i) {
+    const SystemBlock& sb = blocks[b];
+    for (int k = 0; k < sb.block->input_ports()[i].width; ++k) {
+      const OutputStep& w = writer[sb.input_offsets[i] + k];
+      if (w.block >= 0) read[w.block][w.port] = 1;
+    }
+  };
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+    if (blocks[b].block->continuous_state_size() > 0)
+      for (std::size_t i = 0; i < blocks[b].input_offsets.size(); ++i)
+        mark_input(static_cast<int>(b), static_cast<int>(i));
+  std::vector<OutputStep> kept;
+  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
+    const Block& block = *blocks[it->block].block;
+    const int ports = static_cast<int>(block.output_ports().size());
+    const int first = it->port >= 0 ? it->port : 0;
+    const int last = it->port >= 0 ? it->port + 1 : ports;
+    bool is_read = false;
+    for (int p = first; p < last; ++p) is_read = is_read || read[it->block][p] != 0;
+    if (!is_read) continue;
+    kept.push_back(*it);
+    for (int p = first; p < last; ++p)
+      for (int i : block.output_ports()[p].feedthrough_inputs) mark_input(it->block, i);
+  }
+  std::reverse(kept.begin(), kept.end());
+  return kept;
+}
+
+}  // namespace
+
+Simulator::Simulator(const System& system, SolverSettings settings)
+    : system_(system), settings_(std::move(settings)) {
+  validate(settings_);
+  const auto& blocks = system_.blocks();
+  signals_.assign(static_cast<std::size_t>(system_.signal_size()), 0.0);
+  x_.assign(static_cast<std::size_t>(system_.state_size()), 0.0);
+  xd_.assign(static_cast<std::size_t>(system_.discrete_state_size()), 0.0);
+  xd_next_ = xd_;
+  hitting_.assign(blocks.size(), 0);
+  hit_times_.assign(system_.sample_times().size(), 0.0);
+  blocks_by_rate_.resize(system_.sample_times().size());
+  input_slices_.resize(blocks.size());
+  output_slices_.resize(blocks.size());
+  shared_.continuous_state = x_.data();
+  shared_.discrete_state = xd_.data();
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const SystemBlock& sb = blocks[b];
+    const Block& block = *sb.block;
+    if (block.is_discrete() && block.continuous_state_size() > 0)
+      throw DiagramError(sb.origin + ": block '" + sb.name +
+                         "' has a sample time and continuous state; a block is one or the other");
+    for (std::size_t i = 0; i < sb.input_offsets.size(); ++i)
+      input_slices_[b].push_back(
+          {signals_.data() + sb.input_offsets[i], block.input_ports()[i].width});
+    for (std::size_t i = 0; i < sb.output_offsets.size(); ++i)
+      output_slices_[b].push_back(
+          {signals_.data() + sb.output_offsets[i], block.output_ports()[i].width});
+    contexts_.emplace_back(&shared_, input_slices_[b], output_slices_[b], sb.state_offset,
+                           block.continuous_state_size(), sb.discrete_offset,
+                           block.discrete_state_size());
+    if (block.continuous_state_size() > 0) stateful_blocks_.push_back(static_cast<int>(b));
+    if (sb.sample_time_index >= 0)
+      blocks_by_rate_[sb.sample_time_index].push_back(static_cast<int>(b));
+  }
+  for (const OutputStep& step : system_.execution_order())
+    if (!blocks[step.block].block->is_discrete()) continuous_steps_.push_back(step);
+  rhs_steps_ = derivative_steps(system_, continuous_steps_);
+}
+
+const SparsityPattern* Simulator::jacobian_pattern() {
+  if (!pattern_) pattern_ = flotilla::jacobian_pattern(system_);
+  return &*pattern_;
+}
+
+void Simulator::compute_outputs(const std::vector<OutputStep>& steps, bool at_hit) {
+  const auto& blocks = system_.blocks();
+  const double t = shared_.time;
+  for (const OutputStep& step : steps) {
+    const SystemBlock& sb = blocks[step.block];
+    const Block& block = *sb.block;
+    if (block.is_discrete()) {
+      if (!(at_hit && hitting_[step.block])) continue;
+      // A discrete block sees its own tick exactly, even when another rate's hit
+      // within rounding of it was taken as the event time.
+      shared_.time = hit_times_[sb.sample_time_index];
+    }
+    if (step.port < 0)
+      block.outputs(contexts_[step.block]);
+    else
+      block.output(contexts_[step.block], step.port);
+    shared_.time = t;
+  }
+}
+
+int Simulator::rhs(double t, const double* x, double* xdot) {
+  shared_.time = t;
+  shared_.continuous_state = x;
+  const auto& blocks = system_.blocks();
+  for (const OutputStep& step : rhs_steps_) {
+    const Block& block = *blocks[step.block].block;
+    if (step.port < 0)
+      block.outputs(contexts_[step.block]);
+    else
+      block.output(contexts_[step.block], step.port);
+  }
+  for (int b : stateful_blocks_) {
+    const SystemBlock& sb = blocks[b];
+    sb.block->derivatives(contexts_[b],
+                          VectorMap(xdot + sb.state_offset, sb.block->continuous_state_size()));
+  }
+  const int n = system_.state_size();
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(xdot[i])) return 1;
+  return 0;
+}
+
+void Simulator::initialize() {
+  const auto& blocks = system_.blocks();
+  shared_.time = settings_.start_time;
+  shared_.continuous_state = x_.data();
+  shared_.discrete_state = xd_.data();
+  std::vector<char> initialized(blocks.size(), 0);
+  auto init_block = [&](int b) {
+    if (initialized[b]) return;
+    initialized[b] = 1;
+    const SystemBlock& sb = blocks[b];
+    const Block& block = *sb.block;
+    block.initial_conditions(
+        contexts_[b], VectorMap(x_.data() + sb.state_offset, block.continuous_state_size()),
+        VectorMap(xd_.data() + sb.discrete_offset, block.discrete_state_size()));
+  };
+  for (const OutputStep& step : system_.initialization_order()) {
+    init_block(step.block);
+    const Block& block = *blocks[step.block].block;
+    if (step.port < 0)
+      block.outputs(contexts_[step.block]);
+    else
+      block.output(contexts_[step.block], step.port);
+  }
+  for (std::size_t b = 0; b < blocks.size(); ++b) init_block(static_cast<int>(b));
+  for (double v : x_)
+    if (!std::isfinite(v))
+      throw SolverError("the initial state is not finite", settings_.start_time);
+}
+
+void Simulator::log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink) {
+  for (std::size_t i = 0; i < columns.size(); ++i) row_[i] = signals_[columns[i].offset];
+  sink.row(t, row_);
+}
+
+RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink,
+                         const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  const double t0 = settings_.start_time;
+  const double tf = settings_.final_time;
+  const double dt = settings_.output_interval;
+  const auto& rates = system_.sample_times();
+  const auto& blocks = system_.blocks();
+
+  std::vector<std::string> names;
+  for (const auto& c : columns) {
+    if (c.offset < 0 || c.offset >= system_.signal_size())
+      throw Error("log column '" + c.name + "' is outside the signal buffer");
+    names.push_back(c.name);
+  }
+  row_.assign(columns.size(), 0.0);
+  sink.begin(names);
+
+  // Next hit of each rate: integer k with offset + k * period >= t0.
+  std::vector<std::int64_t> next_k(rates.size(), 0);
+  for (std::size_t s = 0; s < rates.size(); ++s) {
+    auto k = static_cast<std::int64_t>(
+        std::max(0.0, std::ceil((t0 - rates[s].offset) / rates[s].period)));
+    while (k > 0 && rates[s].hit(k - 1) >= t0) --k;
+    while (rates[s].hit(k) < t0 && !same_time(rates[s].hit(k), t0)) ++k;
+    next_k[s] = k;
+  }
+  std::int64_t log_index = 0;
+  auto log_time = [&] { return t0 + static_cast<double>(log_index) * dt; };
+  auto next_hit = [&] {
+    double t_hit = std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < rates.size(); ++s) t_hit = std::min(t_hit, rates[s].hit(next_k[s]));
+    return t_hit;
+  };
+
+  std::unique_ptr<Integrator> integrator = make_integrator(settings_, *this, system_.state_size());
+  double t = t0;
+
+  // Runs what happens at time t when it is a sample hit or an output time.
+  auto event = [&](bool outputs_ready) {
+    bool any_hit = false;
+    for (std::size_t s = 0; s < rates.size(); ++s) {
+      const bool hit = same_time(rates[s].hit(next_k[s]), t);
+      for (int b : blocks_by_rate_[s]) hitting_[b] = hit ? 1 : 0;
+      any_hit = any_hit || hit;
+    }
+    for (std::size_t s = 0; s < rates.size(); ++s) hit_times_[s] = rates[s].hit(next_k[s]);
+    const bool log_now = same_time(log_time(), t);
+    if (!outputs_ready) {
+      shared_.time = t;
+      shared_.continuous_state = x_.data();
+      compute_outputs(any_hit ? system_.execution_order() : continuous_steps_, any_hit);
+    }
+    if (log_now) {
+      log_row(log_time(), columns, sink);
+      ++log_index;
+      ++result.stats.output_rows;
+    }
+    if (!any_hit) return;
+    ++result.stats.discrete_hits;
+    xd_next_ = xd_;
+    for (std::size_t s = 0; s < rates.size(); ++s) {
+      if (!same_time(rates[s].hit(next_k[s]), t)) continue;
+      shared_.time = hit_times_[s];
+      for (int b : blocks_by_rate_[s]) {
+        const SystemBlock& sb = blocks[b];
+        const int n = sb.block->discrete_state_size();
+        sb.block->update(contexts_[b], VectorMap(xd_next_.data() + sb.discrete_offset, n));
+      }
+      ++next_k[s];
+    }
+    shared_.time = t;
+    std::copy(xd_next_.begin(), xd_next_.end(), xd_.begin());
+    std::fill(hitting_.begin(), hitting_.end(), 0);
+    integrator->reset(t, x_);
+    ++result.stats.reinitializations;
+  };
+
+  try {
+    initialize();
+    integrator->reset(t, x_);
+    event(true);
+    while (t < tf && !same_time(t, tf)) {
+      if (options.interrupt != nullptr && options.interrupt->load()) {
+        result.status = RunResult::Status::kInterrupted;
+        result.message = "interrupted at t = " + format_number(t);
+        break;
+      }
+      const double t_stop = std::min(next_hit(), tf);
+      double t_next = std::min(log_time(), t_stop);
+      if (same_time(t_next, t_stop)) t_next = t_stop;
+      integrator->advance(t_next, t_stop, x_);
+      t = t_next;
+      event(false);
+      if (options.progress) options.progress(t);
+    }
+  } catch (const SolverError& e) {
+    result.status = RunResult::Status::kFailed;
+    result.message = e.what();
+    t = e.time();
+  } catch (const Error& e) {
+    result.status = RunResult::Status::kFailed;
+    result.message = e.what();
+  }
+  sink.flush();
+  result.end_time = t;
+  integrator->collect(result.stats);
+  result.stats.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return result;
+}
+
+}  // namespace flotilla

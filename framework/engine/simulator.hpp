@@ -1,0 +1,101 @@
+#pragma once
+// Runs a built System: one contiguous continuous state vector for the
+// integrator, one contiguous signal buffer, one discrete state vector.
+//
+// A run:
+//  1. initialisation pass at t0, in the initialisation order: each block sets its
+//     initial state (reading its inputs if it declared so), then computes outputs;
+//  2. integration between events with CVODE (or RK4). Events are the output grid
+//     t0 + j * dt and the discrete sample hits offset + k * period (both from integer
+//     counters). The integrator never steps past the next hit (stop time), and the
+//     output grid is sampled with CVODE's dense output (CV_NORMAL interpolation);
+//  3. at a sample hit: outputs of continuous blocks and of the discrete blocks that
+//     hit, then their updates, then the integrator is re-initialised.
+//
+// The right-hand side runs the sorted outputs of the continuous blocks that some state
+// derivative reads (directly or through other outputs), then the derivatives, through
+// precomputed contexts: no allocation, no look-up by name. Outputs that feed only logs,
+// sinks or discrete blocks are computed at output times and sample hits.
+#include <atomic>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/engine/integrator.hpp"
+#include "framework/engine/log_columns.hpp"
+#include "framework/engine/run_stats.hpp"
+#include "framework/engine/signal_sink.hpp"
+#include "framework/engine/solver_settings.hpp"
+#include "framework/engine/system.hpp"
+
+namespace flotilla {
+
+struct RunResult {
+  enum class Status { kCompleted, kFailed, kInterrupted };
+  Status status = Status::kCompleted;
+  std::string message;  // why it failed
+  double end_time = 0.0;
+  RunStats stats;
+};
+
+std::string to_string(RunResult::Status status);
+
+struct RunOptions {
+  // Called after each output row with the current time (for a progress bar).
+  std::function<void(double)> progress;
+  // Checked between output times: when set, the run stops with status kInterrupted.
+  const std::atomic<bool>* interrupt = nullptr;
+};
+
+class Simulator final : private OdeSystem {
+ public:
+  Simulator(const System& system, SolverSettings settings);
+
+  // Runs from settings.start_time to settings.final_time, logging `columns` into `sink`.
+  // A solver failure does not throw: it is reported in the result, after the rows
+  // logged up to it have been written.
+  RunResult run(const std::vector<LogColumn>& columns, SignalSink& sink,
+                const RunOptions& options = {});
+
+  // The right-hand side exactly as the integrator calls it: outputs of the continuous
+  // blocks at (t, x), then xdot; returns 1 if xdot is not finite. For tests and
+  // benchmarks (discrete outputs hold what the last run or initialisation left).
+  int evaluate_rhs(double t, const double* x, double* xdot) { return rhs(t, x, xdot); }
+
+  // The sparsity pattern of d(xdot)/dx from the diagram's structure (computed once).
+  const SparsityPattern* jacobian_pattern() override;
+
+  const SolverSettings& settings() const { return settings_; }
+  // The values after the run (or the failure): for tests.
+  const std::vector<double>& signals() const { return signals_; }
+  const std::vector<double>& state() const { return x_; }
+  const std::vector<double>& discrete_state() const { return xd_; }
+
+ private:
+  int rhs(double t, const double* x, double* xdot) override;
+  void compute_outputs(const std::vector<OutputStep>& steps, bool at_hit);
+  void initialize();
+  void log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink);
+
+  const System& system_;
+  SolverSettings settings_;
+  SharedValues shared_;
+  std::vector<double> signals_;
+  std::vector<double> x_;
+  std::vector<double> xd_;
+  std::vector<double> xd_next_;
+  std::vector<double> row_;
+  std::vector<std::vector<Slice>> input_slices_;
+  std::vector<std::vector<Slice>> output_slices_;
+  std::vector<Context> contexts_;
+  std::vector<OutputStep> continuous_steps_;  // execution order without discrete blocks
+  std::vector<OutputStep> rhs_steps_;  // those of them that some derivative reads (see rhs())
+  std::optional<SparsityPattern> pattern_;
+  std::vector<int> stateful_blocks_;              // blocks with continuous state
+  std::vector<std::vector<int>> blocks_by_rate_;  // discrete blocks by sample time index
+  std::vector<char> hitting_;                     // per block: hits at the current event
+  std::vector<double> hit_times_;                 // per rate: its tick time at the current event
+};
+
+}  // namespace flotilla

@@ -1,0 +1,81 @@
+#include "framework/engine/solver_settings.hpp"
+
+#include <cmath>
+
+#include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
+
+namespace flotilla {
+
+std::string to_string(Method method) {
+  switch (method) {
+    case Method::kBdf:
+      return "bdf";
+    case Method::kAdams:
+      return "adams";
+    case Method::kRk4:
+      return "rk4";
+  }
+  return "?";
+}
+
+std::string to_string(LinearSolver solver) {
+  switch (solver) {
+    case LinearSolver::kAutomatic:
+      return "auto";
+    case LinearSolver::kDense:
+      return "dense";
+    case LinearSolver::kSparse:
+      return "klu";
+    case LinearSolver::kKrylov:
+      return "krylov";
+    case LinearSolver::kNone:
+      return "none";
+  }
+  return "?";
+}
+
+Method parse_method(const std::string& name) {
+  if (name == "bdf") return Method::kBdf;
+  if (name == "adams") return Method::kAdams;
+  if (name == "rk4") return Method::kRk4;
+  throw DiagramError("unknown solver method '" + name + "' (expected bdf, adams or rk4)");
+}
+
+LinearSolver parse_linear_solver(const std::string& name) {
+  if (name == "auto") return LinearSolver::kAutomatic;
+  if (name == "dense") return LinearSolver::kDense;
+  if (name == "klu") return LinearSolver::kSparse;
+  if (name == "krylov") return LinearSolver::kKrylov;
+  if (name == "none") return LinearSolver::kNone;
+  throw DiagramError("unknown linear solver '" + name +
+                     "' (expected auto, dense, klu, krylov or none)");
+}
+
+void validate(const SolverSettings& s) {
+  auto fail = [](const char* key, const std::string& what) {
+    throw SolverSettingError(key, std::string(key) + " " + what);
+  };
+  auto positive = [&](double v, const char* key) {
+    if (!(v > 0.0) || !std::isfinite(v))
+      fail(key, "must be a positive number, got " + format_number(v));
+  };
+  positive(s.relative_tolerance, "rtol");
+  positive(s.absolute_tolerance, "atol");
+  positive(s.output_interval, "output_interval");
+  positive(s.rk4_step, "rk4_step");
+  if (!std::isfinite(s.start_time)) fail("t_start", "must be finite");
+  if (!(s.final_time > s.start_time) || !std::isfinite(s.final_time))
+    fail("t_final", "must be a finite number greater than t_start (" + format_number(s.start_time) +
+                        "), got " + format_number(s.final_time));
+  if (s.max_step < 0.0 || !std::isfinite(s.max_step))
+    fail("max_step", "must be >= 0 (0: no limit), got " + format_number(s.max_step));
+  if (s.initial_step < 0.0 || !std::isfinite(s.initial_step))
+    fail("initial_step", "must be >= 0 (0: automatic), got " + format_number(s.initial_step));
+  if (s.max_steps < 1) fail("max_steps", "must be >= 1");
+  if (s.method == Method::kRk4 && s.linear_solver != LinearSolver::kAutomatic &&
+      s.linear_solver != LinearSolver::kNone)
+    fail("linear_solver", "must be auto or none with rk4, which is explicit");
+}
+
+}  // namespace flotilla

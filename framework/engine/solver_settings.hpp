@@ -1,0 +1,58 @@
+#pragma once
+// How a diagram is integrated: method, tolerances, horizon and output grid.
+#include <string>
+
+#include "framework/engine/error.hpp"
+
+namespace flotilla {
+
+enum class Method {
+  kBdf,    // CVODE, variable-order BDF (stiff problems)
+  kAdams,  // CVODE, variable-order Adams-Moulton (non-stiff problems)
+  kRk4,    // classical fixed-step Runge-Kutta, for cross-checks
+};
+
+enum class LinearSolver {
+  kAutomatic,  // Adams: fixed point; BDF: dense for small systems, else sparse (KLU)
+  kDense,      // Newton with a dense direct solver and a difference-quotient Jacobian
+  kSparse,     // Newton with KLU (sparse LU) and a Jacobian by grouped differences over the
+               // sparsity pattern that the diagram's wiring gives ("klu" in files)
+  kKrylov,     // Newton with matrix-free GMRES (SPGMR), Jacobian-vector products by differences
+  kNone,       // fixed-point (functional) iteration, no linear solver
+};
+
+struct SolverSettings {
+  Method method = Method::kBdf;
+  LinearSolver linear_solver = LinearSolver::kAutomatic;
+  double relative_tolerance = 1e-6;
+  double absolute_tolerance = 1e-8;
+  double max_step = 0.0;      // 0: no limit
+  double initial_step = 0.0;  // 0: CVODE's estimate
+  long max_steps = 500000;    // CVODE's limit on internal steps between two outputs
+  double rk4_step = 1e-3;     // step of the fixed-step method
+  double start_time = 0.0;
+  double final_time = 10.0;
+  double output_interval = 0.01;  // the logging grid: start_time + k * output_interval
+};
+
+std::string to_string(Method method);
+std::string to_string(LinearSolver solver);
+// Parse the names used in files and on the command line ("bdf", "adams", "rk4";
+// "auto", "dense", "klu", "krylov", "none"); throw DiagramError naming the accepted names.
+Method parse_method(const std::string& name);
+LinearSolver parse_linear_solver(const std::string& name);
+// A solver setting out of range; key() is its name in files ("rtol", "t_final", ...).
+class SolverSettingError : public DiagramError {
+ public:
+  SolverSettingError(std::string key, const std::string& message)
+      : DiagramError(message), key_(std::move(key)) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// Throws SolverSettingError when a value is out of range (non-positive tolerance, ...).
+void validate(const SolverSettings& settings);
+
+}  // namespace flotilla

@@ -1,0 +1,88 @@
+#pragma once
+// A built diagram: the flattened leaf blocks, where each port's values live in
+// the one contiguous signal buffer, where each block's states live in the state
+// vectors, and the one execution order. Built once by DiagramBuilder::build(),
+// it is const structure that serves any number of simulations.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "framework/engine/block.hpp"
+
+namespace flotilla {
+
+// One block of the flattened diagram.
+struct SystemBlock {
+  std::string name;    // full path, e.g. "vessel1/kinetics"
+  std::string origin;  // where it was declared, e.g. "diagrams/a.json: /blocks/3"
+  std::string type;    // registered type name ("" for blocks added from C++ without one)
+  std::unique_ptr<Block> block;
+  std::vector<int> input_offsets;   // per input port: offset of its driver in the signal buffer
+  std::vector<int> output_offsets;  // per output port: offset in the signal buffer
+  std::vector<std::string> input_sources;  // per input port: "block.port" that drives it
+  int state_offset = 0;
+  int discrete_offset = 0;
+  int sample_time_index = -1;  // index into System::sample_times(), -1 if continuous
+};
+
+// One step of the execution order: block `block` computes output `port`, or all
+// its outputs when port < 0.
+struct OutputStep {
+  int block = 0;
+  int port = -1;
+  bool operator==(const OutputStep&) const = default;
+};
+
+// A named signal (a whole port or one element of it) in the signal buffer.
+struct SignalSlice {
+  int offset = 0;
+  int width = 0;
+};
+
+class System {
+ public:
+  const std::vector<SystemBlock>& blocks() const { return blocks_; }
+  const std::vector<OutputStep>& execution_order() const { return order_; }
+  // Order of the initialisation pass, in which blocks whose initial state comes
+  // from their inputs act as direct feedthrough.
+  const std::vector<OutputStep>& initialization_order() const { return init_order_; }
+  const std::vector<SampleTime>& sample_times() const { return sample_times_; }
+
+  int signal_size() const { return signal_size_; }
+  int state_size() const { return state_size_; }
+  int discrete_state_size() const { return discrete_size_; }
+
+  int find_block(const std::string& name) const;  // -1 if absent
+  // Resolves "block.port", "block.port[i]" or "block.port[i:j]" (j exclusive), and
+  // "block" for a block with one output; subsystem ports resolve through to their driver.
+  // Throws DiagramError naming what was not found.
+  SignalSlice signal(const std::string& reference) const;
+  // Every output port by its name "block.port" (subsystem ports included).
+  const std::map<std::string, SignalSlice>& signals() const { return signal_names_; }
+
+  // For each element of the signal buffer, the block and output port that write it
+  // (block -1 for an element no port writes).
+  std::vector<OutputStep> signal_writers() const;
+
+  // Takes the blocks of `other`, a build of the same diagram with other parameter values,
+  // keeping this System's structure (buffers, offsets, execution order): what a sweep does
+  // between cases. Throws DiagramError naming the first block whose structure (type,
+  // ports, widths, feedthrough, states, sample time) differs; nothing is taken then.
+  void take_blocks_from(System&& other);
+
+ private:
+  friend class DiagramBuilder;
+  std::vector<SystemBlock> blocks_;
+  std::vector<OutputStep> order_;
+  std::vector<OutputStep> init_order_;
+  std::vector<SampleTime> sample_times_;
+  std::map<std::string, SignalSlice> signal_names_;
+  std::map<std::string, int> block_index_;
+  int signal_size_ = 0;
+  int state_size_ = 0;
+  int discrete_size_ = 0;
+};
+
+}  // namespace flotilla

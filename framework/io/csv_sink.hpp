@@ -1,0 +1,31 @@
+#pragma once
+#include <fstream>
+#include <string>
+
+#include "framework/engine/signal_sink.hpp"
+
+namespace flotilla {
+
+// Writes "time,<columns>" then one row per output time, each number in the
+// shortest form that reads back to the same double (std::to_chars), so that a
+// file is byte-identical across runs and loses no precision. Rows are flushed
+// regularly, so that a run that fails midway keeps what it logged.
+class CsvSink final : public SignalSink {
+ public:
+  explicit CsvSink(const std::string& path);
+  ~CsvSink() override;
+  void begin(const std::vector<std::string>& columns) override;
+  void row(double time, std::span<const double> values) override;
+  void flush() override;
+
+ private:
+  std::ofstream out_;
+  std::string path_;
+  std::string line_;
+  long rows_since_flush_ = 0;
+};
+
+// Appends the shortest round-trip decimal form of x to out.
+void append_number(std::string& out, double x);
+
+}  // namespace flotilla

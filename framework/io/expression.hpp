@@ -1,0 +1,22 @@
+#pragma once
+// Expressions in diagram files: a string value that starts with '=' is evaluated,
+// e.g. "=-k/m", "=2*pi/5", "=cos(2*pi/5)", "=x0[1]", or "=P1" (a whole vector or
+// matrix parameter). Arithmetic is on numbers: + - * / ^ (right-associative),
+// unary minus, parentheses, the constants pi and e, and the functions sin cos tan
+// asin acos atan atan2 sinh cosh tanh exp log log10 sqrt abs floor ceil pow min max.
+// Names are parameters, resolved through a callback; "model.M" reads the field M of an
+// object parameter (an included file), e.g. "=model.M" or "=model.M[0][0]".
+#include <functional>
+#include <string>
+
+#include "framework/engine/params.hpp"
+
+namespace flotilla {
+
+using NameLookup = std::function<Json(const std::string& name)>;
+
+// Evaluates `text` (without the leading '='). Throws DiagramError with a message
+// saying what was expected at which character.
+Json evaluate_expression(const std::string& text, const NameLookup& lookup);
+
+}  // namespace flotilla

@@ -1,0 +1,83 @@
+#include "framework/io/run_output.hpp"
+
+#include <filesystem>
+#include <fstream>
+
+#include "framework/engine/error.hpp"
+
+namespace flotilla {
+
+namespace fs = std::filesystem;
+
+Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const RunResult& result) {
+  Json report;
+  report["diagram"] = diagram.file;
+  if (!diagram.name.empty()) report["name"] = diagram.name;
+  report["status"] = to_string(result.status);
+  if (!result.message.empty()) report["message"] = result.message;
+  report["end_time"] = result.end_time;
+  const RunStats& st = result.stats;
+  report["statistics"] = {
+      {"steps", st.steps},
+      {"rhs_evaluations", st.rhs_evaluations},
+      {"linear_solver", st.linear_solver},
+      {"jacobian_evaluations", st.jacobian_evaluations},
+      {"jacobian_nonzeros", st.jacobian_nonzeros},
+      {"jacobian_column_groups", st.jacobian_column_groups},
+      {"linear_setups", st.linear_setups},
+      {"linear_iterations", st.linear_iterations},
+      {"jacobian_vector_products", st.jacobian_vector_products},
+      {"linear_rhs_evaluations", st.linear_rhs_evaluations},
+      {"nonlinear_iterations", st.nonlinear_iterations},
+      {"nonlinear_convergence_failures", st.nonlinear_convergence_failures},
+      {"error_test_failures", st.error_test_failures},
+      {"discrete_hits", st.discrete_hits},
+      {"reinitializations", st.reinitializations},
+      {"output_rows", st.output_rows},
+      {"wall_seconds", st.wall_seconds},
+  };
+  report["solver"] = {
+      {"method", to_string(s.method)},
+      {"linear_solver", to_string(s.linear_solver)},
+      {"rtol", s.relative_tolerance},
+      {"atol", s.absolute_tolerance},
+      {"max_step", s.max_step},
+      {"initial_step", s.initial_step},
+      {"max_steps", s.max_steps},
+      {"rk4_step", s.rk4_step},
+      {"t_start", s.start_time},
+      {"t_final", s.final_time},
+      {"output_interval", s.output_interval},
+  };
+  Json variants = Json::object();
+  for (const auto& v : diagram.variants) variants[v.path] = v.choice;
+  report["variants"] = variants;
+  report["parameters"] = diagram.parameters;
+  report["size"] = {{"blocks", diagram.system.blocks().size()},
+                    {"continuous_states", diagram.system.state_size()},
+                    {"discrete_states", diagram.system.discrete_state_size()},
+                    {"signals", diagram.system.signal_size()}};
+  return report;
+}
+
+void move_into_place(const std::string& from, const std::string& to) {
+  std::error_code ec;
+  fs::rename(from, to, ec);
+  if (ec) throw Error("cannot move '" + from + "' to '" + to + "': " + ec.message());
+}
+
+void write_file_atomically(const std::string& path, const std::string& text) {
+  const std::string partial = path + ".partial";
+  {
+    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out) throw Error("cannot write '" + partial + "'");
+  }
+  move_into_place(partial, path);
+}
+
+void write_json_file(const std::string& path, const Json& value) {
+  write_file_atomically(path, value.dump(2) + "\n");
+}
+
+}  // namespace flotilla

@@ -1,0 +1,160 @@
+#include "framework/studies/comparison.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "framework/engine/error.hpp"
+#include "framework/studies/figures.hpp"
+#include "framework/studies/run_directory.hpp"
+
+namespace flotilla {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string cell(const Json& v) {
+  if (v.is_number()) {
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%.4g", v.get<double>());
+    return buffer;
+  }
+  return v.dump();
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+  if (!out) throw Error("cannot write '" + path + "'");
+}
+
+}  // namespace
+
+std::string comparison_table(const std::vector<MetricSpec>& specs,
+                             const std::vector<std::string>& choices,
+                             const std::map<std::string, Json>& metrics) {
+  std::ostringstream md;
+  const bool ratio = choices.size() == 2;
+  md << "| metric | |";
+  for (const auto& c : choices) md << " " << c << " |";
+  if (ratio) md << " " << choices[1] << " / " << choices[0] << " |";
+  md << "\n|---|---|";
+  for (std::size_t i = 0; i < choices.size() + (ratio ? 1 : 0); ++i) md << "---:|";
+  md << "\n";
+  auto value_of = [&](const std::string& choice, const std::string& name) -> const Json* {
+    auto it = metrics.find(choice);
+    if (it == metrics.end() || !it->second.contains(name)) return nullptr;
+    return &it->second.at(name);
+  };
+  for (const auto& spec : specs) {
+    // One row per scalar: a list gives a row per entry, a nested list a row per element.
+    const Json* first = value_of(choices[0], spec.name);
+    std::vector<std::pair<std::string, std::vector<std::size_t>>> rows;
+    if (first == nullptr || !first->is_array()) {
+      rows.push_back({"", {}});
+    } else {
+      for (std::size_t i = 0; i < first->size(); ++i) {
+        const std::string label = i < spec.labels.size() ? spec.labels[i] : std::to_string(i + 1);
+        if ((*first)[i].is_array())
+          for (std::size_t j = 0; j < (*first)[i].size(); ++j)
+            rows.push_back({label + " [" + std::to_string(j) + "]", {i, j}});
+        else
+          rows.push_back({label, {i}});
+      }
+    }
+    for (const auto& [label, index] : rows) {
+      md << "| " << spec.name << " | " << label << " |";
+      std::vector<double> values;
+      for (const auto& c : choices) {
+        const Json* v = value_of(c, spec.name);
+        for (std::size_t k : index)
+          if (v != nullptr) v = v->is_array() && k < v->size() ? &(*v)[k] : nullptr;
+        md << " " << (v != nullptr ? cell(*v) : "-") << " |";
+        values.push_back(v != nullptr && v->is_number() ? v->get<double>() : NAN);
+      }
+      if (ratio) md << " " << (values[0] != 0.0 ? cell(values[1] / values[0]) : "-") << " |";
+      md << "\n";
+    }
+  }
+  return md.str();
+}
+
+ComparisonResult run_comparison(const ComparisonRequest& request) {
+  if (request.choices.size() < 2)
+    throw DiagramError("compare: --variant " + request.variant +
+                       "=a,b needs at least two choices to compare");
+  // Load every choice first, so that an unknown variant or choice fails before any run.
+  std::vector<LoadedDiagram> diagrams;
+  for (const auto& choice : request.choices) {
+    LoadOptions options = request.fixed;
+    options.variants[request.variant] = choice;
+    diagrams.push_back(load_diagram(request.diagram, options));
+  }
+  ComparisonResult result;
+  std::map<std::string, std::string> logs;
+  Json summary = Json::object();
+  std::ostringstream stats;
+  stats << "| run | status | steps | right-hand sides | Jacobians | wall time [s] |\n"
+        << "|---|---|---:|---:|---:|---:|\n";
+  for (std::size_t i = 0; i < request.choices.size(); ++i) {
+    const std::string& choice = request.choices[i];
+    const LoadedDiagram& d = diagrams[i];
+    SolverSettings settings = d.solver;
+    if (request.adjust_solver) request.adjust_solver(settings);
+    const std::string dir = (fs::path(request.directory) / choice).string();
+    const RunOptions options =
+        request.run_options ? request.run_options(choice, settings) : RunOptions{};
+    const RunResult run = run_to_directory(d, settings, dir, options);
+    result.runs[choice] = run;
+    logs[choice] = (fs::path(dir) / "signals.csv").string();
+    const auto& st = run.stats;
+    stats << "| " << choice << " | " << to_string(run.status) << " | " << st.steps << " | "
+          << st.rhs_evaluations << " | " << st.jacobian_evaluations << " | "
+          << cell(Json(st.wall_seconds)) << " |\n";
+    if (run.status != RunResult::Status::kCompleted) {
+      result.all_completed = false;
+      continue;
+    }
+    if (!d.metrics.empty()) {
+      std::ifstream in(fs::path(dir) / "metrics.json");
+      result.metrics[choice] = Json::parse(in);
+      summary[choice] = result.metrics[choice];
+    }
+  }
+  std::ostringstream md;
+  md << "# " << (diagrams[0].name.empty() ? request.diagram : diagrams[0].name) << ": "
+     << request.variant << " = ";
+  for (std::size_t i = 0; i < request.choices.size(); ++i)
+    md << (i ? ", " : "") << request.choices[i];
+  md << "\n\nDiagram `" << request.diagram << "`";
+  for (const auto& [k, v] : request.fixed.variants) md << ", " << k << " = " << v;
+  for (const auto& [k, v] : request.fixed.parameters) md << ", " << k << " = " << v.dump();
+  md << ". Each run is in `<choice>/`: `signals.csv`, `run.json`, `metrics.json`.\n\n";
+  if (!diagrams[0].metrics.empty()) {
+    md << "## Metrics\n\n"
+       << comparison_table(diagrams[0].metrics, request.choices, result.metrics);
+    bool described = false;
+    for (const auto& m : diagrams[0].metrics)
+      if (!m.description.empty()) {
+        if (!described) md << "\n";
+        described = true;
+        md << "- `" << m.name << "`: " << m.description << "\n";
+      }
+  }
+  md << "\n## Runs\n\n" << stats.str();
+  if (request.figures && result.all_completed && diagrams[0].figures.contains(request.variant)) {
+    result.figure_paths =
+        draw_figures(diagrams[0].figures[request.variant], request.directory, logs);
+    md << "\n## Figures\n\n";
+    for (const auto& p : result.figure_paths)
+      md << "- `" << fs::relative(p, request.directory).string() << "`\n";
+  }
+  result.table_path = (fs::path(request.directory) / "comparison.md").string();
+  write_text(result.table_path, md.str());
+  write_text((fs::path(request.directory) / "comparison.json").string(), summary.dump(2) + "\n");
+  return result;
+}
+
+}  // namespace flotilla

@@ -1,0 +1,217 @@
+#include "framework/studies/sweep_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "framework/engine/error.hpp"
+#include "framework/engine/signal_sink.hpp"
+#include "framework/engine/simulator.hpp"
+#include "framework/io/csv_table.hpp"
+#include "framework/studies/metrics.hpp"
+
+namespace flotilla {
+
+namespace {
+
+std::string variant_key(const SweepCase& c) {
+  std::string key;
+  for (const auto& [name, choice] : c.variants) key += name + "=" + choice + ";";
+  return key;
+}
+
+// The first case (in case order) of c's variant choices: every parameter at its first value,
+// the first seed. Its build serves all the cases of those choices, on every MPI rank alike,
+// whichever of them the rank runs.
+SweepCase first_case_of(const SweepSpec& spec, const SweepCase& c) {
+  SweepCase first;
+  first.variants = c.variants;
+  for (const SweepAxis& a : spec.parameters) first.parameters.emplace_back(a.name, a.values.at(0));
+  if (spec.seed_count > 0) first.seed = spec.first_seed;
+  return first;
+}
+
+// One metric's result as columns: a number; a list (by label when the metric has one
+// label per entry, else by index); nested lists by index.
+void flatten(const std::string& name, const Json& value, const std::vector<std::string>& labels,
+             std::vector<std::pair<std::string, double>>& out) {
+  if (value.is_array()) {
+    for (std::size_t i = 0; i < value.size(); ++i) {
+      const std::string key = labels.size() == value.size() ? labels[i] : std::to_string(i);
+      flatten(name + "[" + key + "]", value[i], {}, out);
+    }
+    return;
+  }
+  out.emplace_back(
+      name, value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN());
+}
+
+void apply(const SweepSolver& s, SolverSettings& settings) {
+  if (s.method) settings.method = parse_method(*s.method);
+  if (s.linear_solver) settings.linear_solver = parse_linear_solver(*s.linear_solver);
+  if (s.rtol) settings.relative_tolerance = *s.rtol;
+  if (s.atol) settings.absolute_tolerance = *s.atol;
+  if (s.t_final) settings.final_time = *s.t_final;
+  if (s.output_interval) settings.output_interval = *s.output_interval;
+  if (s.max_step) settings.max_step = *s.max_step;
+  validate(settings);
+}
+
+}  // namespace
+
+Json to_json(const CaseResult& r) {
+  Json metrics = Json::array();
+  for (const auto& [name, value] : r.metrics)
+    metrics.push_back({name, std::isfinite(value) ? Json(value) : Json()});
+  return {{"index", r.index}, {"completed", r.completed},       {"message", r.message},
+          {"steps", r.steps}, {"wall_seconds", r.wall_seconds}, {"metrics", metrics}};
+}
+
+CaseResult case_result_from_json(const Json& j) {
+  CaseResult r;
+  r.index = j.at("index").get<int>();
+  r.completed = j.at("completed").get<bool>();
+  r.message = j.at("message").get<std::string>();
+  r.steps = j.at("steps").get<long>();
+  r.wall_seconds = j.at("wall_seconds").get<double>();
+  for (const Json& m : j.at("metrics"))
+    r.metrics.emplace_back(m[0].get<std::string>(), m[1].is_number()
+                                                        ? m[1].get<double>()
+                                                        : std::numeric_limits<double>::quiet_NaN());
+  return r;
+}
+
+SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case) : spec_(spec) {
+  // The diagram with the first case's variants and its own parameter values: what is
+  // wrong here is wrong for every case (a case's own values may fail on their own).
+  LoadOptions defaults;
+  for (const auto& [name, choice] : first_case.variants) defaults.variants[name] = choice;
+  LoadedDiagram d;
+  try {
+    d = load_diagram(spec.diagram, defaults);
+  } catch (const DiagramError& e) {
+    throw DiagramError(spec.file + ": the diagram " + spec.diagram + ": " + e.what());
+  }
+  auto require_parameter = [&](const std::string& name, const std::string& path) {
+    if (d.parameters.contains(name)) return;
+    std::string known;
+    for (const auto& [k, v] : d.parameters.items()) known += (known.empty() ? "" : ", ") + k;
+    throw DiagramError(spec.file + ": " + path + ": '" + name + "' is not a parameter of " +
+                       spec.diagram + " (its parameters: " + known + ")");
+  };
+  for (const SweepAxis& a : spec.parameters) require_parameter(a.name, "/parameters/" + a.name);
+  if (spec.seed_count > 0) require_parameter(spec.seed_parameter, "/seeds/parameter");
+  for (const std::string& name : spec.metrics) {
+    bool found = false;
+    std::string known;
+    for (const MetricSpec& m : d.metrics) {
+      found = found || m.name == name;
+      known += (known.empty() ? "" : ", ") + m.name;
+    }
+    if (!found)
+      throw DiagramError(spec.file + ": /metrics: '" + name + "' is not a metric of " +
+                         spec.diagram + " (its metrics: " + (known.empty() ? "none" : known) + ")");
+  }
+  SolverSettings settings = d.solver;
+  try {
+    apply(spec.solver, settings);
+  } catch (const DiagramError& e) {
+    throw DiagramError(spec.file + ": /solver: " + e.what());
+  }
+  // Every choice of the sweep's variants exists (a typo is the sweep's error, not a failed
+  // case per choice). Variants inactive with the first case's choices are checked as their
+  // cases load.
+  for (const auto& [name, choices] : spec.variants)
+    for (const VariantInfo& v : d.variants) {
+      if (v.name != name && v.path != name) continue;
+      for (std::size_t i = 0; i < choices.size(); ++i)
+        if (std::find(v.choices.begin(), v.choices.end(), choices[i]) == v.choices.end()) {
+          std::string known;
+          for (const std::string& k : v.choices) known += (known.empty() ? "" : ", ") + k;
+          throw DiagramError(spec.file + ": /variants/" + name + "/" + std::to_string(i) + ": '" +
+                             choices[i] + "' is not a choice of variant '" + v.path + "' of " +
+                             spec.diagram + " (its choices: " + known + ")");
+        }
+    }
+  // This build (the diagram's own parameter values) only checks the sweep: the first case
+  // of each choice of variants builds the diagram that serves that choice's cases
+  // (built_for), so values that all differ from the defaults in structure (a single sample
+  // time) still run.
+}
+
+LoadOptions SweepRunner::options_for(const SweepCase& c) const {
+  LoadOptions o;
+  for (const auto& [name, choice] : c.variants) o.variants[name] = choice;
+  for (const auto& [name, value] : c.parameters) o.parameters[name] = value;
+  if (c.seed) o.parameters[spec_.seed_parameter] = Json(*c.seed);
+  return o;
+}
+
+LoadedDiagram& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh) {
+  const std::string key = variant_key(c);
+  auto it = built_.find(key);
+  if (it == built_.end()) {
+    const SweepCase first = first_case_of(spec_, c);
+    if (first.parameters == c.parameters && first.seed == c.seed)
+      return built_.emplace(key, std::move(fresh)).first->second;
+    // Another rank may run the first case; build it here too. If its values do not load,
+    // the diagram's own values with these variant choices serve instead.
+    LoadedDiagram reference;
+    try {
+      reference = load_diagram(spec_.diagram, options_for(first));
+    } catch (const DiagramError&) {
+      LoadOptions defaults;
+      for (const auto& [name, choice] : c.variants) defaults.variants[name] = choice;
+      reference = load_diagram(spec_.diagram, defaults);
+    }
+    it = built_.emplace(key, std::move(reference)).first;
+  }
+  it->second.system.take_blocks_from(std::move(fresh.system));
+  // What else may depend on parameters: the solver (t_final = "=20*T"), the metrics'
+  // windows ("last": "=T_avg") and the log's references.
+  it->second.solver = fresh.solver;
+  it->second.metrics = std::move(fresh.metrics);
+  it->second.log = std::move(fresh.log);
+  return it->second;
+}
+
+CaseResult SweepRunner::run(const SweepCase& c) {
+  const auto start = std::chrono::steady_clock::now();
+  CaseResult result;
+  result.index = c.index;
+  try {
+    LoadedDiagram& d = built_for(c, load_diagram(spec_.diagram, options_for(c)));
+    SolverSettings settings = d.solver;
+    apply(spec_.solver, settings);
+    Simulator sim(d.system, settings);
+    MemorySink sink;
+    const RunResult run = sim.run(resolve_log(d.system, d.log), sink);
+    result.steps = run.stats.steps;
+    if (run.status != RunResult::Status::kCompleted) {
+      result.message = run.message;
+    } else {
+      std::vector<MetricSpec> wanted;
+      for (const MetricSpec& m : d.metrics)
+        if (spec_.metrics.empty() ||
+            std::find(spec_.metrics.begin(), spec_.metrics.end(), m.name) != spec_.metrics.end())
+          wanted.push_back(m);
+      const Json values = compute_metrics(wanted, table_of(sink));
+      for (const MetricSpec& m : wanted)
+        flatten(m.name, values.at(m.name), m.labels, result.metrics);
+      result.completed = true;
+    }
+  } catch (const Error& e) {
+    result.completed = false;
+    result.message = e.what();
+  } catch (const std::exception& e) {  // not expected; still the case's failure, not the sweep's
+    result.completed = false;
+    result.metrics.clear();
+    result.message = e.what();
+  }
+  result.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+}  // namespace flotilla

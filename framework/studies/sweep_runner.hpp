@@ -1,0 +1,50 @@
+#pragma once
+// Runs the cases of a sweep. One built diagram serves every case of one choice of
+// variants (variants change the structure, so each choice is built once): a case
+// re-evaluates the file with its parameter values and seed, and its blocks replace the
+// built ones only if the structure is the same (System::take_blocks_from), so that cases
+// differ only in parameters, seeds and initial states.
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/engine/run_stats.hpp"
+#include "framework/io/json_loader.hpp"
+#include "framework/studies/sweep_spec.hpp"
+
+namespace flotilla {
+
+struct CaseResult {
+  int index = 0;
+  bool completed = false;
+  std::string message;                                  // why the case failed
+  std::vector<std::pair<std::string, double>> metrics;  // flattened: "wdot_L2[vessel 1]" -> value
+  long steps = 0;
+  double wall_seconds = 0.0;
+};
+
+// For sending results between MPI ranks.
+Json to_json(const CaseResult& result);
+CaseResult case_result_from_json(const Json& json);
+
+class SweepRunner {
+ public:
+  // Checks the sweep against the diagram (with the first case's variant choices and its
+  // own parameter values): its variants, choices, parameters and metrics exist. Throws
+  // DiagramError if not.
+  SweepRunner(const SweepSpec& spec, const SweepCase& first_case);
+
+  // Runs one case. Never throws for a case's own failure (a solver failure, parameters
+  // that change the structure, a metric that cannot be computed): the result says why.
+  CaseResult run(const SweepCase& c);
+
+ private:
+  LoadOptions options_for(const SweepCase& c) const;
+  LoadedDiagram& built_for(const SweepCase& c, LoadedDiagram&& fresh);
+
+  const SweepSpec& spec_;
+  std::map<std::string, LoadedDiagram> built_;  // by the case's variant choices
+};
+
+}  // namespace flotilla
