@@ -23,8 +23,9 @@ class PortBlock final : public Block {
   void outputs(const Context& ctx) const override { ctx.output(0) = ctx.input(0); }
 };
 
-std::string with_origin(const std::string& origin, const std::string& message) {
-  return origin.empty() ? message : origin + ": " + message;
+// An error at `origin` (where the block or connection was declared), if it is known.
+DiagramError located(const SourceLocation& origin, const std::string& message) {
+  return origin.empty() ? DiagramError(message) : DiagramError(origin, message);
 }
 
 template <class Ports>
@@ -42,24 +43,23 @@ struct PortId {
 }  // namespace
 
 Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block,
-                           std::string origin, std::string type) {
+                           SourceLocation origin, std::string type) {
   if (name.empty() || name.find('.') != std::string::npos)
     throw DiagramError(
-        with_origin(origin, "block name '" + name + "' must be non-empty and contain no '.'"));
+        located(origin, "block name '" + name + "' must be non-empty and contain no '.'"));
   const auto [existing, inserted] = entry_index_.emplace(name, static_cast<int>(entries_.size()));
   if (!inserted)
-    throw DiagramError(with_origin(origin, "duplicate block name '" + name +
-                                               "' (first declared at " +
-                                               entries_[existing->second].origin + ")"));
+    throw DiagramError(located(origin, "duplicate block name '" + name + "' (first declared at " +
+                                           entries_[existing->second].origin.text() + ")"));
   entries_.push_back({name, std::move(origin), std::move(block), std::move(type), false, ""});
   return *entries_.back().block;
 }
 
 void DiagramBuilder::add_port(const std::string& name, int width, std::string description,
-                              std::string origin) {
+                              SourceLocation origin) {
   if (width < 1)
     throw DiagramError(
-        with_origin(origin, description + ": width must be >= 1, got " + std::to_string(width)));
+        located(origin, description + ": width must be >= 1, got " + std::to_string(width)));
   add(name, std::make_unique<PortBlock>(width), std::move(origin));
   entries_.back().is_port = true;
   entries_.back().description = std::move(description);
@@ -69,7 +69,8 @@ bool DiagramBuilder::has(const std::string& name) const {
   return entry_index_.count(name) > 0;
 }
 
-void DiagramBuilder::connect(const std::string& from, const std::string& to, std::string origin) {
+void DiagramBuilder::connect(const std::string& from, const std::string& to,
+                             SourceLocation origin) {
   connections_.push_back({from, to, std::move(origin)});
 }
 
@@ -90,13 +91,12 @@ System DiagramBuilder::build() && {
   };
 
   // Resolves "block.port" (or "block") to a port of the given direction.
-  auto resolve = [&](const std::string& ref, bool output, const std::string& origin) -> PortId {
+  auto resolve = [&](const std::string& ref, bool output, const SourceLocation& origin) -> PortId {
     const auto dot = ref.rfind('.');
     const std::string block_name = dot == std::string::npos ? ref : ref.substr(0, dot);
     auto it = index.find(block_name);
     if (it == index.end())
-      throw DiagramError(
-          with_origin(origin, "unknown block '" + block_name + "' in '" + ref + "'"));
+      throw DiagramError(located(origin, "unknown block '" + block_name + "' in '" + ref + "'"));
     const Block& b = *entries_[it->second].block;
     const auto outs = names_of(b.output_ports());
     const auto ins = names_of(b.input_ports());
@@ -105,30 +105,30 @@ System DiagramBuilder::build() && {
     const char* role = output ? "output" : "input";
     if (dot == std::string::npos) {
       if (wanted.size() == 1) return {it->second, 0};
-      throw DiagramError(with_origin(origin, "'" + ref + "' must name one " + role +
-                                                 " port of block '" + block_name + "' as '" +
-                                                 block_name + ".port' (its " + role +
-                                                 "s: " + join_or_none(wanted) + ")"));
+      throw DiagramError(located(origin, "'" + ref + "' must name one " + role +
+                                             " port of block '" + block_name + "' as '" +
+                                             block_name + ".port' (its " + role +
+                                             "s: " + join_or_none(wanted) + ")"));
     }
     const std::string port = ref.substr(dot + 1);
     for (std::size_t k = 0; k < wanted.size(); ++k)
       if (wanted[k] == port) return {it->second, static_cast<int>(k)};
     if (std::find(other.begin(), other.end(), port) != other.end())
-      throw DiagramError(with_origin(
+      throw DiagramError(located(
           origin, "'" + ref + "' is an " + (output ? "input" : "output") + ", but a connection " +
                       (output ? "starts at an output" : "ends at an input") + " (" + role +
                       "s of '" + block_name + "': " + join_or_none(wanted) + ")"));
-    throw DiagramError(with_origin(origin, "block '" + block_name + "' has no " + role + " port '" +
-                                               port + "' (its " + role +
-                                               "s: " + join_or_none(wanted) + ")"));
+    throw DiagramError(located(origin, "block '" + block_name + "' has no " + role + " port '" +
+                                           port + "' (its " + role + "s: " + join_or_none(wanted) +
+                                           ")"));
   };
 
   // driver[entry][input] = the output port that feeds it.
   std::vector<std::vector<PortId>> driver(static_cast<std::size_t>(n));
-  std::vector<std::vector<std::string>> driver_origin(static_cast<std::size_t>(n));
+  std::vector<std::vector<SourceLocation>> driver_origin(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
     driver[i].assign(entries_[i].block->input_ports().size(), PortId{});
-    driver_origin[i].assign(entries_[i].block->input_ports().size(), "");
+    driver_origin[i].assign(entries_[i].block->input_ports().size(), SourceLocation{});
   }
   for (const auto& c : connections_) {
     const PortId src = resolve(c.from, true, c.origin);
@@ -136,15 +136,15 @@ System DiagramBuilder::build() && {
     const int w_src = entries_[src.entry].block->output_ports()[src.port].width;
     const int w_dst = entries_[dst.entry].block->input_ports()[dst.port].width;
     if (w_src != w_dst)
-      throw DiagramError(with_origin(
-          c.origin, "width mismatch: " + label(src, true) + " has width " + std::to_string(w_src) +
-                        " but " + label(dst, false) + " expects " + std::to_string(w_dst)));
+      throw DiagramError(located(c.origin, "width mismatch: " + label(src, true) + " has width " +
+                                               std::to_string(w_src) + " but " + label(dst, false) +
+                                               " expects " + std::to_string(w_dst)));
     PortId& slot = driver[dst.entry][dst.port];
     if (slot.entry >= 0)
-      throw DiagramError(
-          with_origin(c.origin, "input " + label(dst, false) + " is connected twice: from " +
-                                    label(slot, true) + " (" + driver_origin[dst.entry][dst.port] +
-                                    ") and from " + label(src, true)));
+      throw DiagramError(located(c.origin, "input " + label(dst, false) +
+                                               " is connected twice: from " + label(slot, true) +
+                                               " (" + driver_origin[dst.entry][dst.port].text() +
+                                               ") and from " + label(src, true)));
     slot = src;
     driver_origin[dst.entry][dst.port] = c.origin;
   }
@@ -152,9 +152,8 @@ System DiagramBuilder::build() && {
     for (std::size_t k = 0; k < driver[i].size(); ++k)
       if (driver[i][k].entry < 0) {
         const Entry& e = entries_[i];
-        if (e.is_port)
-          throw DiagramError(with_origin(e.origin, e.description + " is not connected"));
-        throw DiagramError(with_origin(
+        if (e.is_port) throw DiagramError(located(e.origin, e.description + " is not connected"));
+        throw DiagramError(located(
             e.origin, "input " + label({i, static_cast<int>(k)}, false) + " is not connected"));
       }
 
@@ -295,7 +294,7 @@ System DiagramBuilder::build() && {
     system_index[i] = static_cast<int>(system.blocks_.size());
     SystemBlock sb;
     sb.name = e.name;
-    sb.origin = e.origin;
+    sb.origin = e.origin.text();
     sb.type = e.type;
     sb.state_offset = system.state_size_;
     sb.discrete_offset = system.discrete_size_;

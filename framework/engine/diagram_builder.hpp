@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "framework/engine/block.hpp"
+#include "framework/engine/error.hpp"
 #include "framework/engine/system.hpp"
 
 namespace flotilla {
@@ -27,15 +28,15 @@ class DiagramBuilder {
  public:
   // Adds a leaf block. `origin` says where it was declared (for error messages).
   // `type` is its registered type name, if any (for descriptions).
-  Block& add(const std::string& name, std::unique_ptr<Block> block, std::string origin = "",
+  Block& add(const std::string& name, std::unique_ptr<Block> block, SourceLocation origin = {},
              std::string type = "");
   // Adds a subsystem port: a pass-through "name" with input "u" and output "y" of
   // the given width, removed when the diagram is built (its consumers read its driver).
   // `description` names it in errors, e.g. "input port 'u' of subsystem 'vessel1'".
-  void add_port(const std::string& name, int width, std::string description, std::string origin);
+  void add_port(const std::string& name, int width, std::string description, SourceLocation origin);
   // Connects output "block.port" to input "block.port" ("block" alone where the block
   // has one port of that direction).
-  void connect(const std::string& from, const std::string& to, std::string origin = "");
+  void connect(const std::string& from, const std::string& to, SourceLocation origin = {});
 
   bool has(const std::string& name) const;
 
@@ -46,7 +47,7 @@ class DiagramBuilder {
  private:
   struct Entry {
     std::string name;
-    std::string origin;
+    SourceLocation origin;
     std::unique_ptr<Block> block;
     std::string type;
     bool is_port = false;
@@ -55,7 +56,7 @@ class DiagramBuilder {
   struct Connection {
     std::string from;
     std::string to;
-    std::string origin;
+    SourceLocation origin;
   };
   std::vector<Entry> entries_;
   std::unordered_map<std::string, int> entry_index_;  // by name: duplicates found in O(1)

@@ -5,8 +5,10 @@
 // exception derived from flotilla::Error, whose message already names where the
 // problem is (file, JSON path, block and port) and what was expected. The
 // command line catches Error, prints what(), and exits with code 2.
+#include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace flotilla {
 
@@ -15,10 +17,52 @@ class Error : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Where in the diagram's files something was declared: a file and a JSON pointer into it
+// ("diagrams/a.json", "/blocks/3/params/gain"; "" for the whole document).
+struct SourceLocation {
+  std::string file;
+  std::string pointer;
+
+  bool empty() const { return file.empty() && pointer.empty(); }
+  // "diagrams/a.json: /blocks/3" (the parts that are there).
+  std::string text() const;
+  // The same place, deeper: {file, pointer + suffix}.
+  SourceLocation operator/(const std::string& suffix) const { return {file, pointer + suffix}; }
+};
+
+// The subsystem instance through which an error's file was reached: its full name
+// ("vessel1") and where that instance is declared.
+struct InstanceFrame {
+  std::string instance;
+  SourceLocation declared;
+};
+
 // A problem with the description of a diagram: its file, its parameters, its wiring.
+// It carries where (a SourceLocation, when the problem is at one place of one file) and
+// through which subsystem instances that file was reached, innermost first; what() is
+// "file: pointer: message" followed by a line per instance.
 class DiagramError : public Error {
  public:
-  using Error::Error;
+  // A problem located by its message alone (or nowhere in particular).
+  explicit DiagramError(const std::string& message);
+  DiagramError(SourceLocation where, const std::string& message);
+
+  const std::optional<SourceLocation>& location() const { return location_; }
+  const std::string& message() const { return message_; }  // without location and instances
+  const std::vector<InstanceFrame>& instances() const { return instances_; }
+
+  // Adds the instance that brought the erring file in (called as the error leaves it).
+  void add_instance(InstanceFrame frame);
+
+  const char* what() const noexcept override { return text_.c_str(); }
+
+ private:
+  void compose();
+
+  std::optional<SourceLocation> location_;
+  std::string message_;
+  std::vector<InstanceFrame> instances_;
+  std::string text_;
 };
 
 // The integration failed (solver error, non-finite state); the message gives time and reason.

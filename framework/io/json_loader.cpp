@@ -599,7 +599,7 @@ class Loader {
         description +=
             " (an Inport exports an input of a subsystem file; in the diagram that is "
             "run, nothing drives it)";
-      builder_.add_port(full, static_cast<int>(width), description, origin);
+      builder_.add_port(full, static_cast<int>(width), description, SourceLocation{file, path});
       local.kind = in ? Kind::kInport : Kind::kOutport;
       locals.emplace(name, std::move(local));
       return;
@@ -607,8 +607,8 @@ class Loader {
     if (Registry::global().find(type) == nullptr)
       throw DiagramError(origin + "/type: " + Registry::global().unknown_type_message(type));
     check_widths(params, origin + "/params");
-    builder_.add(full, Registry::global().make(type, Params(params, origin + "/params")), origin,
-                 type);
+    builder_.add(full, Registry::global().make(type, Params(params, origin + "/params")),
+                 SourceLocation{file, path}, type);
     locals.emplace(name, std::move(local));
   }
 
@@ -710,7 +710,7 @@ class Loader {
     }
     for (const auto& [target, tpath] : targets)
       builder_.connect(src, endpoint(file, target, false, tpath, prefix, locals),
-                       file + ": " + path);
+                       SourceLocation{file, path});
   }
 
   std::string log_reference(const std::string& file, const std::string& ref,
