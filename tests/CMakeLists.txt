@@ -53,3 +53,8 @@ endif()
 add_test(NAME layering.includes_point_one_way
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
+# Small files with one purpose: no file in framework/ or generators/ over 450 lines, no
+# function there over 80.
+add_test(NAME layering.file_and_function_sizes
+         COMMAND ${FLOTILLA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_sizes.py
+                 ${PROJECT_SOURCE_DIR} framework generators)

@@ -23,7 +23,7 @@ extern "C" void on_signal(int) {
   g_interrupted.store(true);
 }
 
-int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOverrides& s,
+int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
                 const std::string& out_dir) {
   flotilla::LoadedDiagram diagram = flotilla::load_diagram(d.diagram, d.load_options());
   flotilla::SolverSettings settings = diagram.solver;
@@ -52,7 +52,7 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
   return 0;
 }
 
-int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOverrides& s,
+int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
                     const std::string& out_dir, bool figures) {
   flotilla::ComparisonRequest request;
   request.diagram = d.diagram;
@@ -161,7 +161,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   flotilla::cli::DiagramOptions run_diagram;
-  flotilla::cli::SolverOverrides run_solver;
+  flotilla::cli::SolverOptions run_solver;
   std::string out_dir = "out/run";
   auto* run = app.add_subcommand("run", "run a diagram: writes DIR/signals.csv and DIR/run.json");
   run_diagram.add_to(*run);
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "output directory")->capture_default_str();
 
   flotilla::cli::DiagramOptions compare_diagram;
-  flotilla::cli::SolverOverrides compare_solver;
+  flotilla::cli::SolverOptions compare_solver;
   std::string compare_dir = "out/compare";
   bool no_figures = false;
   auto* compare = app.add_subcommand(

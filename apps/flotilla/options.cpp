@@ -47,29 +47,22 @@ LoadOptions DiagramOptions::load_options() const {
   return o;
 }
 
-void SolverOverrides::add_to(CLI::App& app) {
-  app.add_option("--solver", method, "integration method: bdf, adams or rk4")
+void SolverOptions::add_to(CLI::App& app) {
+  app.add_option("--solver", overrides.method, "integration method: bdf, adams or rk4")
       ->check(CLI::IsMember({"bdf", "adams", "rk4"}));
-  app.add_option("--linear-solver", linear_solver,
+  app.add_option("--linear-solver", overrides.linear_solver,
                  "Newton linear solver: auto, dense, klu, krylov, none")
       ->check(CLI::IsMember({"auto", "dense", "klu", "krylov", "none"}));
-  app.add_option("--rtol", rtol, "relative tolerance");
-  app.add_option("--atol", atol, "absolute tolerance");
-  app.add_option("--t-final", t_final, "final time [s]");
-  app.add_option("--output-interval", output_interval, "logging interval [s]");
-  app.add_option("--max-step", max_step, "largest step [s] (0: no limit)");
-  app.add_option("--rk4-step", rk4_step, "step of the rk4 method [s]");
+  app.add_option("--rtol", overrides.rtol, "relative tolerance");
+  app.add_option("--atol", overrides.atol, "absolute tolerance");
+  app.add_option("--t-final", overrides.t_final, "final time [s]");
+  app.add_option("--output-interval", overrides.output_interval, "logging interval [s]");
+  app.add_option("--max-step", overrides.max_step, "largest step [s] (0: no limit)");
+  app.add_option("--rk4-step", overrides.rk4_step, "step of the rk4 method [s]");
 }
 
-void SolverOverrides::apply(SolverSettings& s) const {
-  if (method) s.method = parse_method(*method);
-  if (linear_solver) s.linear_solver = parse_linear_solver(*linear_solver);
-  if (rtol) s.relative_tolerance = *rtol;
-  if (atol) s.absolute_tolerance = *atol;
-  if (t_final) s.final_time = *t_final;
-  if (output_interval) s.output_interval = *output_interval;
-  if (max_step) s.max_step = *max_step;
-  if (rk4_step) s.rk4_step = *rk4_step;
+void SolverOptions::apply(SolverSettings& s) const {
+  overrides.apply_to(s);
   try {
     validate(s);
   } catch (const SolverSettingError& e) {
@@ -92,7 +85,7 @@ void FormationOptions::add_to(CLI::App& app) {
   app.add_option("--seed", seed, "seed of the initial offsets and of the disturbances")
       ->capture_default_str();
   app.add_option("--t-final", t_final, "final time [s]")->capture_default_str();
-  app.add_option("--linear-solver", linear_solver, "the solver section's linear_solver")
+  app.add_option("--linear-solver", overrides.linear_solver, "the solver section's linear_solver")
       ->capture_default_str();
   auto* full = app.add_flag("--full-log", full_log, "log every vessel (default for N <= 20)");
   auto* summary =

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/engine/solver_overrides.hpp"
 #include "framework/engine/solver_settings.hpp"
 #include "framework/io/json_loader.hpp"
 #include "generators/formation.hpp"
@@ -22,10 +23,9 @@ struct DiagramOptions {
   LoadOptions load_options() const;  // throws DiagramError for a malformed k=v
 };
 
-struct SolverOverrides {
-  std::optional<std::string> method;
-  std::optional<std::string> linear_solver;
-  std::optional<double> rtol, atol, t_final, output_interval, max_step, rk4_step;
+// --solver, --rtol, ...: the solver overrides of `run` and `compare`.
+struct SolverOptions {
+  SolverOverrides overrides;
 
   void add_to(CLI::App& app);
   void apply(SolverSettings& settings) const;  // throws DiagramError for bad values

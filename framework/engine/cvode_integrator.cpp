@@ -16,6 +16,7 @@
 #include <sstream>
 
 #include "framework/engine/error.hpp"
+#include "framework/engine/linear_solver_choice.hpp"
 
 namespace flotilla {
 
@@ -39,15 +40,6 @@ int cvode_sparse_jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix jacobia
   return static_cast<CvodeIntegrator*>(user_data)->sparse_jacobian(t, y, fy, jacobian, tmp1, tmp2);
 }
 
-// Up to this many states, auto takes the dense solver: its n right-hand sides and O(n^3)
-// factorisation per Jacobian cost less there than the bookkeeping of a sparse one.
-constexpr int kDenseAutomaticLimit = 64;
-// Above this many, auto takes matrix-free GMRES: KLU's factors and the Jacobian outgrow
-// the caches and its cost per state rises (measured on the formation: KLU is 20 % faster
-// than GMRES at 50 vessels, 5150 states, and 20 % slower at 1000 vessels, 103000 states;
-// GMRES' cost per state stays flat). See README, Performance.
-constexpr int kSparseAutomaticLimit = 40000;
-
 void cvode_error_handler(int /*code*/, const char* /*module*/, const char* function, char* msg,
                          void* data) {
   static_cast<CvodeIntegrator*>(data)->record_error(function, msg);
@@ -57,19 +49,17 @@ void cvode_error_handler(int /*code*/, const char* /*module*/, const char* funct
 
 CvodeIntegrator::CvodeIntegrator(const SolverSettings& settings, OdeSystem& system, int size)
     : settings_(settings), system_(system), size_(size) {
-  if (SUNContext_Create(nullptr, &context_) != 0) throw Error("cvode: cannot create a context");
-  y_ = N_VNew_Serial(size, context_);
+  SUNContext context = nullptr;
+  if (SUNContext_Create(nullptr, &context) != 0) throw Error("cvode: cannot create a context");
+  context_.reset(context);
+  y_.reset(N_VNew_Serial(size, context));
   if (y_ == nullptr) throw Error("cvode: cannot allocate the state vector");
-  N_VConst(0.0, y_);
-  memory_ = CVodeCreate(settings.method == Method::kAdams ? CV_ADAMS : CV_BDF, context_);
+  N_VConst(0.0, y_.get());
+  memory_.reset(CVodeCreate(settings.method == Method::kAdams ? CV_ADAMS : CV_BDF, context));
   if (memory_ == nullptr) throw Error("cvode: CVodeCreate failed");
-  check(CVodeSetErrHandlerFn(memory_, cvode_error_handler, this), "CVodeSetErrHandlerFn");
+  check(CVodeSetErrHandlerFn(memory_.get(), cvode_error_handler, this), "CVodeSetErrHandlerFn");
 
-  const bool wants_pattern =
-      settings.linear_solver == LinearSolver::kSparse ||
-      (settings.linear_solver == LinearSolver::kAutomatic && settings.method == Method::kBdf &&
-       size > kDenseAutomaticLimit && size <= kSparseAutomaticLimit);
-  if (wants_pattern) pattern_ = system.jacobian_pattern();
+  if (wants_jacobian_pattern(settings, size)) pattern_ = system.jacobian_pattern();
   linear_solver_kind_ = resolve_linear_solver(settings, size, pattern_);
   if (linear_solver_kind_ == LinearSolver::kSparse) {
     if (pattern_ == nullptr || pattern_->size != size)
@@ -78,29 +68,31 @@ CvodeIntegrator::CvodeIntegrator(const SolverSettings& settings, OdeSystem& syst
           "system does not give");
     groups_ = group_columns(*pattern_);
     increments_.assign(static_cast<std::size_t>(size), 0.0);
-    error_weights_ = N_VClone(y_);
+    error_weights_.reset(N_VClone(y_.get()));
     if (error_weights_ == nullptr) throw Error("cvode: cannot allocate the error weights");
   }
 }
 
-LinearSolver resolve_linear_solver(const SolverSettings& settings, int size,
-                                   const SparsityPattern* pattern) {
-  if (settings.linear_solver != LinearSolver::kAutomatic) return settings.linear_solver;
-  if (settings.method != Method::kBdf) return LinearSolver::kNone;
-  if (size > kSparseAutomaticLimit) return LinearSolver::kKrylov;
-  if (size <= kDenseAutomaticLimit || pattern == nullptr) return LinearSolver::kDense;
-  return LinearSolver::kSparse;
+void SundialsDeleter::operator()(_SUNContext* context) const {
+  SUNContext_Free(&context);
+}
+void SundialsDeleter::operator()(_generic_N_Vector* vector) const {
+  N_VDestroy(vector);
+}
+void SundialsDeleter::operator()(_generic_SUNMatrix* matrix) const {
+  SUNMatDestroy(matrix);
+}
+void SundialsDeleter::operator()(_generic_SUNLinearSolver* solver) const {
+  SUNLinSolFree(solver);
+}
+void SundialsDeleter::operator()(_generic_SUNNonlinearSolver* solver) const {
+  SUNNonlinSolFree(solver);
+}
+void CvodeMemoryDeleter::operator()(void* memory) const {
+  CVodeFree(&memory);
 }
 
-CvodeIntegrator::~CvodeIntegrator() {
-  if (memory_ != nullptr) CVodeFree(&memory_);
-  if (linear_solver_ != nullptr) SUNLinSolFree(linear_solver_);
-  if (nonlinear_solver_ != nullptr) SUNNonlinSolFree(nonlinear_solver_);
-  if (matrix_ != nullptr) SUNMatDestroy(matrix_);
-  if (error_weights_ != nullptr) N_VDestroy(error_weights_);
-  if (y_ != nullptr) N_VDestroy(y_);
-  if (context_ != nullptr) SUNContext_Free(&context_);
-}
+CvodeIntegrator::~CvodeIntegrator() = default;
 
 void CvodeIntegrator::record_error(const char* function, const char* message) {
   last_error_ = std::string(function) + ": " + message;
@@ -113,55 +105,60 @@ void CvodeIntegrator::check(int flag, const char* call) const {
 }
 
 void CvodeIntegrator::reset(double t, std::span<const double> x) {
-  std::copy(x.begin(), x.end(), N_VGetArrayPointer(y_));
+  std::copy(x.begin(), x.end(), N_VGetArrayPointer(y_.get()));
   if (!initialized_) {
-    check(CVodeInit(memory_, cvode_rhs, t, y_), "CVodeInit");
-    check(CVodeSetUserData(memory_, this), "CVodeSetUserData");
-    check(CVodeSStolerances(memory_, settings_.relative_tolerance, settings_.absolute_tolerance),
+    check(CVodeInit(memory_.get(), cvode_rhs, t, y_.get()), "CVodeInit");
+    check(CVodeSetUserData(memory_.get(), this), "CVodeSetUserData");
+    check(CVodeSStolerances(memory_.get(), settings_.relative_tolerance,
+                            settings_.absolute_tolerance),
           "CVodeSStolerances");
-    check(CVodeSetMaxNumSteps(memory_, settings_.max_steps), "CVodeSetMaxNumSteps");
+    check(CVodeSetMaxNumSteps(memory_.get(), settings_.max_steps), "CVodeSetMaxNumSteps");
     if (settings_.max_step > 0.0)
-      check(CVodeSetMaxStep(memory_, settings_.max_step), "CVodeSetMaxStep");
+      check(CVodeSetMaxStep(memory_.get(), settings_.max_step), "CVodeSetMaxStep");
     attach_linear_solver();
     initialized_ = true;
   } else {
     // The linear solver's counters restart at the first CVode call after a re-init, not
     // at the re-init: a segment in which CVode never ran still shows the previous one's.
     if (advanced_since_reset_) add_counters(before_reset_);
-    check(CVodeReInit(memory_, t, y_), "CVodeReInit");
+    check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
   }
   advanced_since_reset_ = false;
   if (settings_.initial_step > 0.0)
-    check(CVodeSetInitStep(memory_, settings_.initial_step), "CVodeSetInitStep");
+    check(CVodeSetInitStep(memory_.get(), settings_.initial_step), "CVodeSetInitStep");
 }
 
 void CvodeIntegrator::attach_linear_solver() {
   switch (linear_solver_kind_) {
     case LinearSolver::kKrylov:
-      linear_solver_ = SUNLinSol_SPGMR(y_, SUN_PREC_NONE, 0, context_);
-      check(CVodeSetLinearSolver(memory_, linear_solver_, nullptr), "CVodeSetLinearSolver");
+      linear_solver_.reset(SUNLinSol_SPGMR(y_.get(), SUN_PREC_NONE, 0, context_.get()));
+      check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), nullptr),
+            "CVodeSetLinearSolver");
       return;
     case LinearSolver::kDense:
-      matrix_ = SUNDenseMatrix(size_, size_, context_);
-      linear_solver_ = SUNLinSol_Dense(y_, matrix_, context_);
-      check(CVodeSetLinearSolver(memory_, linear_solver_, matrix_), "CVodeSetLinearSolver");
+      matrix_.reset(SUNDenseMatrix(size_, size_, context_.get()));
+      linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()));
+      check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()),
+            "CVodeSetLinearSolver");
       return;
     case LinearSolver::kSparse:
-      matrix_ = SUNSparseMatrix(size_, size_, pattern_->nonzeros(), CSC_MAT, context_);
+      matrix_.reset(SUNSparseMatrix(size_, size_, pattern_->nonzeros(), CSC_MAT, context_.get()));
       if (matrix_ == nullptr) throw Error("cvode: cannot allocate the sparse Jacobian");
-      linear_solver_ = SUNLinSol_KLU(y_, matrix_, context_);
+      linear_solver_.reset(SUNLinSol_KLU(y_.get(), matrix_.get(), context_.get()));
       if (linear_solver_ == nullptr) throw Error("cvode: cannot create the KLU solver");
       // AMD on A + A^T (KLU's own default; SUNDIALS' is COLAMD): the vessel's Jacobian is
       // an arrow (many weights, each coupled to a few velocities), which AMD factors with
       // little fill; COLAMD gives 6x the fill and 15x the refactorisation time here.
-      check(SUNLinSol_KLUSetOrdering(linear_solver_, 0), "SUNLinSol_KLUSetOrdering");
-      check(CVodeSetLinearSolver(memory_, linear_solver_, matrix_), "CVodeSetLinearSolver");
-      check(CVodeSetJacFn(memory_, cvode_sparse_jacobian), "CVodeSetJacFn");
+      check(SUNLinSol_KLUSetOrdering(linear_solver_.get(), 0), "SUNLinSol_KLUSetOrdering");
+      check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()),
+            "CVodeSetLinearSolver");
+      check(CVodeSetJacFn(memory_.get(), cvode_sparse_jacobian), "CVodeSetJacFn");
       return;
     case LinearSolver::kNone:
     case LinearSolver::kAutomatic:
-      nonlinear_solver_ = SUNNonlinSol_FixedPoint(y_, 0, context_);
-      check(CVodeSetNonlinearSolver(memory_, nonlinear_solver_), "CVodeSetNonlinearSolver");
+      nonlinear_solver_.reset(SUNNonlinSol_FixedPoint(y_.get(), 0, context_.get()));
+      check(CVodeSetNonlinearSolver(memory_.get(), nonlinear_solver_.get()),
+            "CVodeSetNonlinearSolver");
       return;
   }
 }
@@ -174,16 +171,16 @@ int CvodeIntegrator::sparse_jacobian(double t, N_Vector y, N_Vector fy, SUNMatri
   constexpr double kMinIncrementMultiplier = 1000.0;
   const double unit_roundoff = std::numeric_limits<double>::epsilon();
   const double sqrt_roundoff = std::sqrt(unit_roundoff);
-  check(CVodeGetErrWeights(memory_, error_weights_), "CVodeGetErrWeights");
+  check(CVodeGetErrWeights(memory_.get(), error_weights_.get()), "CVodeGetErrWeights");
   realtype h = 0.0;
-  check(CVodeGetCurrentStep(memory_, &h), "CVodeGetCurrentStep");
-  const double f_norm = N_VWrmsNorm(fy, error_weights_);
+  check(CVodeGetCurrentStep(memory_.get(), &h), "CVodeGetCurrentStep");
+  const double f_norm = N_VWrmsNorm(fy, error_weights_.get());
   const double min_increment =
       f_norm != 0.0 ? kMinIncrementMultiplier * std::fabs(h) * unit_roundoff * size_ * f_norm : 1.0;
 
   const double* y0 = N_VGetArrayPointer(y);
   const double* f0 = N_VGetArrayPointer(fy);
-  const double* w = N_VGetArrayPointer(error_weights_);
+  const double* w = N_VGetArrayPointer(error_weights_.get());
   double* yp = N_VGetArrayPointer(y_perturbed);
   double* fp = N_VGetArrayPointer(f_perturbed);
   std::copy(y0, y0 + size_, yp);
@@ -219,39 +216,39 @@ int CvodeIntegrator::sparse_jacobian(double t, N_Vector y, N_Vector fy, SUNMatri
 }
 
 void CvodeIntegrator::advance(double tout, double tstop, std::span<double> x) {
-  check(CVodeSetStopTime(memory_, tstop), "CVodeSetStopTime");
+  check(CVodeSetStopTime(memory_.get(), tstop), "CVodeSetStopTime");
   realtype reached = 0.0;
   last_error_.clear();
   advanced_since_reset_ = true;
-  const int flag = CVode(memory_, tout, y_, &reached, CV_NORMAL);
+  const int flag = CVode(memory_.get(), tout, y_.get(), &reached, CV_NORMAL);
   if (flag < 0) {
     realtype t_current = reached;
-    CVodeGetCurrentTime(memory_, &t_current);
+    CVodeGetCurrentTime(memory_.get(), &t_current);
     std::ostringstream msg;
     msg.precision(10);
     msg << "solver failed at t = " << t_current << ": " << flag_name(flag);
     if (!last_error_.empty()) msg << " (" << last_error_ << ")";
     throw SolverError(msg.str(), t_current);
   }
-  const double* y = N_VGetArrayPointer(y_);
+  const double* y = N_VGetArrayPointer(y_.get());
   std::copy(y, y + size_, x.begin());
 }
 
 void CvodeIntegrator::add_counters(RunStats& s) const {
   long v = 0;
-  if (CVodeGetNumSteps(memory_, &v) == CV_SUCCESS) s.steps += v;
-  if (CVodeGetNumRhsEvals(memory_, &v) == CV_SUCCESS) s.rhs_evaluations += v;
-  if (CVodeGetNumErrTestFails(memory_, &v) == CV_SUCCESS) s.error_test_failures += v;
-  if (CVodeGetNumNonlinSolvIters(memory_, &v) == CV_SUCCESS) s.nonlinear_iterations += v;
-  if (CVodeGetNumNonlinSolvConvFails(memory_, &v) == CV_SUCCESS)
+  if (CVodeGetNumSteps(memory_.get(), &v) == CV_SUCCESS) s.steps += v;
+  if (CVodeGetNumRhsEvals(memory_.get(), &v) == CV_SUCCESS) s.rhs_evaluations += v;
+  if (CVodeGetNumErrTestFails(memory_.get(), &v) == CV_SUCCESS) s.error_test_failures += v;
+  if (CVodeGetNumNonlinSolvIters(memory_.get(), &v) == CV_SUCCESS) s.nonlinear_iterations += v;
+  if (CVodeGetNumNonlinSolvConvFails(memory_.get(), &v) == CV_SUCCESS)
     s.nonlinear_convergence_failures += v;
   if (linear_solver_kind_ != LinearSolver::kNone) {
-    if (CVodeGetNumLinSolvSetups(memory_, &v) == CV_SUCCESS) s.linear_setups += v;
-    if (CVodeGetNumLinRhsEvals(memory_, &v) == CV_SUCCESS) s.linear_rhs_evaluations += v;
+    if (CVodeGetNumLinSolvSetups(memory_.get(), &v) == CV_SUCCESS) s.linear_setups += v;
+    if (CVodeGetNumLinRhsEvals(memory_.get(), &v) == CV_SUCCESS) s.linear_rhs_evaluations += v;
     if (linear_solver_kind_ == LinearSolver::kKrylov) {
-      if (CVodeGetNumLinIters(memory_, &v) == CV_SUCCESS) s.linear_iterations += v;
-      if (CVodeGetNumJtimesEvals(memory_, &v) == CV_SUCCESS) s.jacobian_vector_products += v;
-    } else if (CVodeGetNumJacEvals(memory_, &v) == CV_SUCCESS) {
+      if (CVodeGetNumLinIters(memory_.get(), &v) == CV_SUCCESS) s.linear_iterations += v;
+      if (CVodeGetNumJtimesEvals(memory_.get(), &v) == CV_SUCCESS) s.jacobian_vector_products += v;
+    } else if (CVodeGetNumJacEvals(memory_.get(), &v) == CV_SUCCESS) {
       s.jacobian_evaluations += v;
     }
   }
@@ -278,28 +275,6 @@ void CvodeIntegrator::collect(RunStats& stats) const {
     stats.jacobian_nonzeros = pattern_->nonzeros();
     stats.jacobian_column_groups = groups_.count;
   }
-}
-
-// Integrates a diagram without continuous states: only time advances.
-class NoStateIntegrator final : public Integrator {
- public:
-  void reset(double, std::span<const double>) override {}
-  void advance(double, double, std::span<double>) override {}
-  void collect(RunStats&) const override {}
-};
-
-}  // namespace flotilla
-
-#include "framework/engine/rk4_integrator.hpp"
-
-namespace flotilla {
-
-std::unique_ptr<Integrator> make_integrator(const SolverSettings& settings, OdeSystem& system,
-                                            int size) {
-  if (size == 0) return std::make_unique<NoStateIntegrator>();
-  if (settings.method == Method::kRk4)
-    return std::make_unique<Rk4Integrator>(settings.rk4_step, system, size);
-  return std::make_unique<CvodeIntegrator>(settings, system, size);
 }
 
 }  // namespace flotilla

@@ -1,14 +1,11 @@
 #pragma once
+// SUNDIALS CVODE (BDF or Adams) behind the Integrator interface, with the dense, sparse
+// (KLU, the Jacobian filled by grouped differences) or matrix-free GMRES linear solver.
 #include <string>
 #include <vector>
 
 #include "framework/engine/integrator.hpp"
-
-struct _generic_N_Vector;
-struct _generic_SUNLinearSolver;
-struct _generic_SUNMatrix;
-struct _generic_SUNNonlinearSolver;
-struct _SUNContext;
+#include "framework/engine/sundials_handles.hpp"
 
 namespace flotilla {
 
@@ -43,16 +40,17 @@ class CvodeIntegrator final : public Integrator {
   LinearSolver linear_solver_kind_ = LinearSolver::kNone;
   bool initialized_ = false;
   bool advanced_since_reset_ = false;  // CVode ran since the last (re)initialisation
-  _SUNContext* context_ = nullptr;
-  _generic_N_Vector* y_ = nullptr;
-  _generic_SUNMatrix* matrix_ = nullptr;
-  _generic_SUNLinearSolver* linear_solver_ = nullptr;
-  _generic_SUNNonlinearSolver* nonlinear_solver_ = nullptr;
-  void* memory_ = nullptr;
+  // Declared in the order they are made: freed in reverse, CVODE's memory first.
+  SundialsHandle<_SUNContext> context_;
+  SundialsHandle<_generic_N_Vector> y_;
+  SundialsHandle<_generic_N_Vector> error_weights_;
+  SundialsHandle<_generic_SUNMatrix> matrix_;
+  SundialsHandle<_generic_SUNLinearSolver> linear_solver_;
+  SundialsHandle<_generic_SUNNonlinearSolver> nonlinear_solver_;
+  CvodeMemory memory_;
   // The sparse solver's pattern and column groups, and its work space (allocated once).
   const SparsityPattern* pattern_ = nullptr;
   ColumnGroups groups_;
-  _generic_N_Vector* error_weights_ = nullptr;
   std::vector<double> increments_;
   long sparse_jacobian_rhs_ = 0;  // right-hand sides spent on sparse Jacobians (all segments)
   RunStats before_reset_;         // counters of the segments before the last CVodeReInit

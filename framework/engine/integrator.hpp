@@ -20,11 +20,6 @@ class OdeSystem {
   virtual const SparsityPattern* jacobian_pattern() { return nullptr; }
 };
 
-// The linear solver `settings` asks for, with kAutomatic resolved for a system of `size`
-// states whose Jacobian has `pattern` (nullptr: unknown): see solver_settings.hpp.
-LinearSolver resolve_linear_solver(const SolverSettings& settings, int size,
-                                   const SparsityPattern* pattern);
-
 class Integrator {
  public:
   virtual ~Integrator() = default;
@@ -37,6 +32,9 @@ class Integrator {
   virtual void collect(RunStats& stats) const = 0;
 };
 
+// The integrator the settings ask for (framework/engine/integrator_factory.cpp): none
+// for a system without states, RK4, or CVODE with the linear solver of
+// linear_solver_choice.hpp.
 std::unique_ptr<Integrator> make_integrator(const SolverSettings& settings, OdeSystem& system,
                                             int size);
 

@@ -193,16 +193,22 @@ void Simulator::log_row(double t, const std::vector<LogColumn>& columns, SignalS
   sink.row(t, row_);
 }
 
-RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink,
-                         const RunOptions& options) {
-  const auto wall_start = std::chrono::steady_clock::now();
-  RunResult result;
-  const double t0 = settings_.start_time;
-  const double tf = settings_.final_time;
-  const double dt = settings_.output_interval;
-  const auto& rates = system_.sample_times();
-  const auto& blocks = system_.blocks();
+// The state of one run: the clock, each rate's next tick, the next output row.
+struct Simulator::RunState {
+  const std::vector<LogColumn>& columns;
+  SignalSink& sink;
+  RunResult& result;
+  std::unique_ptr<Integrator> integrator;
+  std::vector<std::int64_t> next_k;  // per rate: the tick of its next hit
+  std::int64_t log_index = 0;        // the next output row, at t0 + log_index * dt
+  double t = 0.0;
 
+  double log_time(const SolverSettings& s) const {
+    return s.start_time + static_cast<double>(log_index) * s.output_interval;
+  }
+};
+
+void Simulator::begin_log(const std::vector<LogColumn>& columns, SignalSink& sink) {
   std::vector<std::string> names;
   for (const auto& c : columns) {
     if (c.offset < 0 || c.offset >= system_.signal_size())
@@ -211,8 +217,12 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
   }
   row_.assign(columns.size(), 0.0);
   sink.begin(names);
+}
 
+std::vector<std::int64_t> Simulator::first_ticks() const {
   // Next hit of each rate: integer k with offset + k * period >= t0.
+  const double t0 = settings_.start_time;
+  const auto& rates = system_.sample_times();
   std::vector<std::int64_t> next_k(rates.size(), 0);
   for (std::size_t s = 0; s < rates.size(); ++s) {
     auto k = static_cast<std::int64_t>(
@@ -221,86 +231,103 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
     while (rates[s].hit(k) < t0 && !same_time(rates[s].hit(k), t0)) ++k;
     next_k[s] = k;
   }
-  std::int64_t log_index = 0;
-  auto log_time = [&] { return t0 + static_cast<double>(log_index) * dt; };
-  auto next_hit = [&] {
-    double t_hit = std::numeric_limits<double>::infinity();
-    for (std::size_t s = 0; s < rates.size(); ++s) t_hit = std::min(t_hit, rates[s].hit(next_k[s]));
-    return t_hit;
-  };
+  return next_k;
+}
 
-  std::unique_ptr<Integrator> integrator = make_integrator(settings_, *this, system_.state_size());
-  double t = t0;
+double Simulator::next_hit(const RunState& run) const {
+  const auto& rates = system_.sample_times();
+  double t_hit = std::numeric_limits<double>::infinity();
+  for (std::size_t s = 0; s < rates.size(); ++s)
+    t_hit = std::min(t_hit, rates[s].hit(run.next_k[s]));
+  return t_hit;
+}
 
-  // Runs what happens at time t when it is a sample hit or an output time.
-  auto event = [&](bool outputs_ready) {
-    bool any_hit = false;
-    for (std::size_t s = 0; s < rates.size(); ++s) {
-      const bool hit = same_time(rates[s].hit(next_k[s]), t);
-      for (int b : blocks_by_rate_[s]) hitting_[b] = hit ? 1 : 0;
-      any_hit = any_hit || hit;
-    }
-    for (std::size_t s = 0; s < rates.size(); ++s) hit_times_[s] = rates[s].hit(next_k[s]);
-    const bool log_now = same_time(log_time(), t);
-    if (!outputs_ready) {
-      shared_.time = t;
-      shared_.continuous_state = x_.data();
-      compute_outputs(any_hit ? system_.execution_order() : continuous_steps_, any_hit);
-    }
-    if (log_now) {
-      log_row(log_time(), columns, sink);
-      ++log_index;
-      ++result.stats.output_rows;
-    }
-    if (!any_hit) return;
-    ++result.stats.discrete_hits;
-    xd_next_ = xd_;
-    for (std::size_t s = 0; s < rates.size(); ++s) {
-      if (!same_time(rates[s].hit(next_k[s]), t)) continue;
-      shared_.time = hit_times_[s];
-      for (int b : blocks_by_rate_[s]) {
-        const SystemBlock& sb = blocks[b];
-        const int n = sb.block->discrete_state_size();
-        sb.block->update(contexts_[b], VectorMap(xd_next_.data() + sb.discrete_offset, n));
-      }
-      ++next_k[s];
-    }
-    shared_.time = t;
-    std::copy(xd_next_.begin(), xd_next_.end(), xd_.begin());
-    std::fill(hitting_.begin(), hitting_.end(), 0);
-    integrator->reset(t, x_);
-    ++result.stats.reinitializations;
-  };
+// Runs what happens at time run.t when it is a sample hit or an output time.
+void Simulator::event(RunState& run, bool outputs_ready) {
+  const auto& rates = system_.sample_times();
+  bool any_hit = false;
+  for (std::size_t s = 0; s < rates.size(); ++s) {
+    const bool hit = same_time(rates[s].hit(run.next_k[s]), run.t);
+    for (int b : blocks_by_rate_[s]) hitting_[b] = hit ? 1 : 0;
+    any_hit = any_hit || hit;
+  }
+  for (std::size_t s = 0; s < rates.size(); ++s) hit_times_[s] = rates[s].hit(run.next_k[s]);
+  const bool log_now = same_time(run.log_time(settings_), run.t);
+  if (!outputs_ready) {
+    shared_.time = run.t;
+    shared_.continuous_state = x_.data();
+    compute_outputs(any_hit ? system_.execution_order() : continuous_steps_, any_hit);
+  }
+  if (log_now) {
+    log_row(run.log_time(settings_), run.columns, run.sink);
+    ++run.log_index;
+    ++run.result.stats.output_rows;
+  }
+  if (any_hit) discrete_updates(run);
+}
 
+// At a sample hit: the updates of the discrete blocks that hit (each at its own tick
+// time), then the integrator restarts from the current state.
+void Simulator::discrete_updates(RunState& run) {
+  const auto& rates = system_.sample_times();
+  const auto& blocks = system_.blocks();
+  ++run.result.stats.discrete_hits;
+  xd_next_ = xd_;
+  for (std::size_t s = 0; s < rates.size(); ++s) {
+    if (!same_time(rates[s].hit(run.next_k[s]), run.t)) continue;
+    shared_.time = hit_times_[s];
+    for (int b : blocks_by_rate_[s]) {
+      const SystemBlock& sb = blocks[b];
+      const int n = sb.block->discrete_state_size();
+      sb.block->update(contexts_[b], VectorMap(xd_next_.data() + sb.discrete_offset, n));
+    }
+    ++run.next_k[s];
+  }
+  shared_.time = run.t;
+  std::copy(xd_next_.begin(), xd_next_.end(), xd_.begin());
+  std::fill(hitting_.begin(), hitting_.end(), 0);
+  run.integrator->reset(run.t, x_);
+  ++run.result.stats.reinitializations;
+}
+
+RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink,
+                         const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  RunResult result;
+  const double tf = settings_.final_time;
+  begin_log(columns, sink);
+  RunState run{columns, sink, result, make_integrator(settings_, *this, system_.state_size()),
+               first_ticks()};
+  run.t = settings_.start_time;
   try {
     initialize();
-    integrator->reset(t, x_);
-    event(true);
-    while (t < tf && !same_time(t, tf)) {
+    run.integrator->reset(run.t, x_);
+    event(run, true);
+    while (run.t < tf && !same_time(run.t, tf)) {
       if (options.interrupt != nullptr && options.interrupt->load()) {
         result.status = RunResult::Status::kInterrupted;
-        result.message = "interrupted at t = " + format_number(t);
+        result.message = "interrupted at t = " + format_number(run.t);
         break;
       }
-      const double t_stop = std::min(next_hit(), tf);
-      double t_next = std::min(log_time(), t_stop);
+      const double t_stop = std::min(next_hit(run), tf);
+      double t_next = std::min(run.log_time(settings_), t_stop);
       if (same_time(t_next, t_stop)) t_next = t_stop;
-      integrator->advance(t_next, t_stop, x_);
-      t = t_next;
-      event(false);
-      if (options.progress) options.progress(t);
+      run.integrator->advance(t_next, t_stop, x_);
+      run.t = t_next;
+      event(run, false);
+      if (options.progress) options.progress(run.t);
     }
   } catch (const SolverError& e) {
     result.status = RunResult::Status::kFailed;
     result.message = e.what();
-    t = e.time();
+    run.t = e.time();
   } catch (const Error& e) {
     result.status = RunResult::Status::kFailed;
     result.message = e.what();
   }
   sink.flush();
-  result.end_time = t;
-  integrator->collect(result.stats);
+  result.end_time = run.t;
+  run.integrator->collect(result.stats);
   result.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

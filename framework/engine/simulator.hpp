@@ -17,6 +17,7 @@
 // precomputed contexts: no allocation, no look-up by name. Outputs that feed only logs,
 // sinks or discrete blocks are computed at output times and sample hits.
 #include <atomic>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -42,9 +43,12 @@ struct RunResult {
 std::string to_string(RunResult::Status status);
 
 struct RunOptions {
-  // Called after each output row with the current time (for a progress bar).
+  // Called with the current time after each step of the event loop, i.e. at every
+  // output time and sample hit (for a progress bar).
   std::function<void(double)> progress;
-  // Checked between output times: when set, the run stops with status kInterrupted.
+  // Checked before each integration segment (up to the next output time or sample hit):
+  // once set (e.g. by a SIGINT handler), the run stops there with status kInterrupted,
+  // its log complete up to that time. An integration segment itself is not cut short.
   const std::atomic<bool>* interrupt = nullptr;
 };
 
@@ -77,6 +81,12 @@ class Simulator final : private OdeSystem {
   void compute_outputs(const std::vector<OutputStep>& steps, bool at_hit);
   void initialize();
   void log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink);
+  struct RunState;
+  void begin_log(const std::vector<LogColumn>& columns, SignalSink& sink);
+  std::vector<std::int64_t> first_ticks() const;
+  double next_hit(const RunState& run) const;
+  void event(RunState& run, bool outputs_ready);
+  void discrete_updates(RunState& run);
 
   const System& system_;
   SolverSettings settings_;

@@ -48,13 +48,7 @@ void flatten(const std::string& name, const Json& value, const std::vector<std::
 }
 
 void apply(const SweepSolver& s, SolverSettings& settings) {
-  if (s.method) settings.method = parse_method(*s.method);
-  if (s.linear_solver) settings.linear_solver = parse_linear_solver(*s.linear_solver);
-  if (s.rtol) settings.relative_tolerance = *s.rtol;
-  if (s.atol) settings.absolute_tolerance = *s.atol;
-  if (s.t_final) settings.final_time = *s.t_final;
-  if (s.output_interval) settings.output_interval = *s.output_interval;
-  if (s.max_step) settings.max_step = *s.max_step;
+  s.apply_to(settings);
   validate(settings);
 }
 

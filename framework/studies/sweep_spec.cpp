@@ -179,67 +179,82 @@ class SweepParser {
     if (root.contains("description"))
       spec.description = string(root["description"], "/description");
 
-    if (root.contains("variants")) {
-      const Json& v = root["variants"];
-      if (!v.is_object()) fail("/variants", "expected an object {variant: [choices]}");
-      for (const auto& [name, choices] : v.items()) {
-        const std::string path = "/variants/" + name;
-        if (!choices.is_array() || choices.empty())
-          fail(path, "expected a non-empty array of choices");
-        std::vector<std::string> list;
-        for (std::size_t i = 0; i < choices.size(); ++i)
-          list.push_back(string(choices[i], path + "/" + std::to_string(i)));
-        spec.variants.emplace_back(name, std::move(list));
-      }
-    }
+    if (root.contains("variants")) spec.variants = parse_variants(root["variants"]);
     if (root.contains("parameters")) {
       const Json& p = root["parameters"];
       if (!p.is_object()) fail("/parameters", "expected an object {parameter: values}");
       for (const auto& [name, v] : p.items())
         spec.parameters.push_back({name, values(v, "/parameters/" + name)});
     }
-    if (root.contains("seeds")) {
-      const Json& s = root["seeds"];
-      check_keys(s, "/seeds", {"parameter", "count", "first", "comment"},
-                 "{\"count\": n, \"first\": 1, \"parameter\": \"seed\"}");
-      if (!s.contains("count")) fail("/seeds", "needs \"count\"");
-      spec.seed_count = static_cast<int>(count(s["count"], "/seeds/count", 1));
-      if (s.contains("first")) {
-        const double first = number(s["first"], "/seeds/first");
-        if (first != std::floor(first) || first < 0 || first > 4.5e15)
-          fail("/seeds/first", "expected an integer >= 0");
-        spec.first_seed = static_cast<std::int64_t>(first);
-      }
-      if (s.contains("parameter")) spec.seed_parameter = string(s["parameter"], "/seeds/parameter");
-      for (const SweepAxis& a : spec.parameters)
-        if (a.name == spec.seed_parameter)
-          fail("/parameters/" + a.name,
-               "'" + a.name + "' is the seed parameter, swept by \"seeds\"");
-    }
+    if (root.contains("seeds")) parse_seeds(root["seeds"], spec);
     if (root.contains("metrics")) {
       const Json& m = root["metrics"];
       if (!m.is_array()) fail("/metrics", "expected an array of the diagram's metric names");
       for (std::size_t i = 0; i < m.size(); ++i)
         spec.metrics.push_back(string(m[i], "/metrics/" + std::to_string(i)));
     }
-    if (root.contains("solver")) {
-      const Json& s = root["solver"];
-      check_keys(s, "/solver",
-                 {"method", "linear_solver", "rtol", "atol", "t_final", "output_interval",
-                  "max_step", "comment"},
-                 "an object of solver settings");
-      auto num = [&](const char* key, std::optional<double>& into) {
-        if (s.contains(key)) into = number(s[key], std::string("/solver/") + key);
-      };
-      if (s.contains("method")) spec.solver.method = string(s["method"], "/solver/method");
-      if (s.contains("linear_solver"))
-        spec.solver.linear_solver = string(s["linear_solver"], "/solver/linear_solver");
-      num("rtol", spec.solver.rtol);
-      num("atol", spec.solver.atol);
-      num("t_final", spec.solver.t_final);
-      num("output_interval", spec.solver.output_interval);
-      num("max_step", spec.solver.max_step);
+    if (root.contains("solver")) spec.solver = parse_solver(root["solver"]);
+    check_case_count(spec);
+    return spec;
+  }
+
+  // "variants": {variant: [choices]}.
+  std::vector<std::pair<std::string, std::vector<std::string>>> parse_variants(const Json& v) {
+    std::vector<std::pair<std::string, std::vector<std::string>>> variants;
+    if (!v.is_object()) fail("/variants", "expected an object {variant: [choices]}");
+    for (const auto& [name, choices] : v.items()) {
+      const std::string path = "/variants/" + name;
+      if (!choices.is_array() || choices.empty())
+        fail(path, "expected a non-empty array of choices");
+      std::vector<std::string> list;
+      for (std::size_t i = 0; i < choices.size(); ++i)
+        list.push_back(string(choices[i], path + "/" + std::to_string(i)));
+      variants.emplace_back(name, std::move(list));
     }
+    return variants;
+  }
+
+  // "seeds": {"count", "first", "parameter"}; the seed parameter is not swept otherwise.
+  void parse_seeds(const Json& s, SweepSpec& spec) {
+    check_keys(s, "/seeds", {"parameter", "count", "first", "comment"},
+               "{\"count\": n, \"first\": 1, \"parameter\": \"seed\"}");
+    if (!s.contains("count")) fail("/seeds", "needs \"count\"");
+    spec.seed_count = static_cast<int>(count(s["count"], "/seeds/count", 1));
+    if (s.contains("first")) {
+      const double first = number(s["first"], "/seeds/first");
+      if (first != std::floor(first) || first < 0 || first > 4.5e15)
+        fail("/seeds/first", "expected an integer >= 0");
+      spec.first_seed = static_cast<std::int64_t>(first);
+    }
+    if (s.contains("parameter")) spec.seed_parameter = string(s["parameter"], "/seeds/parameter");
+    for (const SweepAxis& a : spec.parameters)
+      if (a.name == spec.seed_parameter)
+        fail("/parameters/" + a.name, "'" + a.name + "' is the seed parameter, swept by \"seeds\"");
+  }
+
+  // "solver": overrides of every case's solver settings.
+  SweepSolver parse_solver(const Json& s) {
+    SweepSolver solver;
+    check_keys(s, "/solver",
+               {"method", "linear_solver", "rtol", "atol", "t_final", "output_interval", "max_step",
+                "comment"},
+               "an object of solver settings");
+    auto num = [&](const char* key, std::optional<double>& into) {
+      if (s.contains(key)) into = number(s[key], std::string("/solver/") + key);
+    };
+    if (s.contains("method")) solver.method = string(s["method"], "/solver/method");
+    if (s.contains("linear_solver"))
+      solver.linear_solver = string(s["linear_solver"], "/solver/linear_solver");
+    num("rtol", solver.rtol);
+    num("atol", solver.atol);
+    num("t_final", solver.t_final);
+    num("output_interval", solver.output_interval);
+    num("max_step", solver.max_step);
+    return solver;
+  }
+
+  // Refuses more than kMaxSweepCases cases (counted without overflow).
+  void check_case_count(const SweepSpec& spec) {
     long cases = std::max(1, spec.seed_count);
     for (const auto& [name, choices] : spec.variants) cases *= static_cast<long>(choices.size());
     for (const SweepAxis& a : spec.parameters) {
@@ -248,7 +263,6 @@ class SweepParser {
     }
     if (cases > kMaxSweepCases)
       fail("", "the sweep has more than " + std::to_string(kMaxSweepCases) + " cases");
-    return spec;
   }
 
  private:

@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "framework/engine/params.hpp"
+#include "framework/engine/solver_overrides.hpp"
 
 namespace flotilla {
 
@@ -30,10 +31,9 @@ struct SweepAxis {
   std::vector<Json> values;
 };
 
-struct SweepSolver {
-  std::optional<std::string> method, linear_solver;
-  std::optional<double> rtol, atol, t_final, output_interval, max_step;
-};
+// The sweep file's "solver" section: overrides of every case's diagram settings (no
+// rk4_step: a sweep file does not take it).
+using SweepSolver = SolverOverrides;
 
 struct SweepSpec {
   std::string file;         // the sweep file

@@ -14,6 +14,7 @@
 #include "blocks/generic/zero_order_hold.hpp"
 #include "framework/engine/diagram_builder.hpp"
 #include "framework/engine/jacobian_pattern.hpp"
+#include "framework/engine/linear_solver_choice.hpp"
 #include "framework/engine/simulator.hpp"
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
