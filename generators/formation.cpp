@@ -129,7 +129,7 @@ Json solver_section(const FormationSpec& spec) {
           {"atol", 1e-8},
           {"t_final", spec.t_final},
           {"output_interval", kOutputInterval},
-          {"comment", "SCENARIO.md section 7: BDF, rtol 1e-6, atol 1e-8 (" +
+          {"comment", "docs/scenario.md section 8: BDF, rtol 1e-6, atol 1e-8 (" +
                           std::to_string(spec.vessels) + " vessels)"}};
 }
 
@@ -144,7 +144,7 @@ std::string command_line(const FormationSpec& spec) {
 
 std::string description(const FormationSpec& spec) {
   return "Distributed formation tracking of " + std::to_string(spec.vessels) +
-         " CyberShip II vessels (SCENARIO.md; docs/formations.md): a leader on a circle of "
+         " CyberShip II vessels (docs/scenario.md; docs/formations.md): a leader on a circle of "
          "radius 4 m, a " +
          to_string(spec.topology) + " communication graph, formation offsets on a " +
          to_string(spec.layout) + ", initial offsets from seed " + std::to_string(spec.seed) +

@@ -4,7 +4,7 @@
 // (tree, chain or ring), the formation's offsets P_i on a circle or a grid, initial
 // offsets delta_i drawn from a seed, and the log, solver and metrics sections of a
 // runnable diagram. For five vessels, the default tree on the default circle is
-// SCENARIO.md's graph and formation (only delta_i differ from diagrams/paper/formation.json).
+// docs/scenario.md's graph and formation (only delta_i differ from diagrams/paper/formation.json).
 // This header builds and writes the JSON document; it includes the spec (formation_spec.hpp)
 // and the graph and offsets (formation_graph.hpp), so that callers need only this one.
 #include <filesystem>

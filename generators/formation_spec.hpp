@@ -16,14 +16,14 @@ std::string to_string(Layout layout);
 Topology parse_topology(const std::string& name);  // throws DiagramError
 Layout parse_layout(const std::string& name);      // throws DiagramError
 
-// The distance between neighbouring slots of SCENARIO.md's five-vessel circle of radius 1,
+// The distance between neighbouring slots of docs/scenario.md's five-vessel circle of radius 1,
 // 2 sin(pi/5): with it, a circle of five vessels is the paper's.
 double paper_spacing();
 
 inline constexpr int kMaxVessels = 100000;
 inline constexpr int kFullLogMaxVessels = 20;          // the default log detail's threshold
 inline constexpr std::uint64_t kMaxSeed = 1ULL << 52;  // seed + index - 1 stays exact in a double
-inline constexpr double kDeltaPositionRange = 0.6;     // |dx|, |dy| <= 0.6 (SCENARIO.md)
+inline constexpr double kDeltaPositionRange = 0.6;     // |dx|, |dy| <= 0.6 (docs/scenario.md)
 inline constexpr double kDeltaHeadingRange = 0.3;      // |dpsi| <= 0.3
 
 struct FormationSpec {

@@ -1,5 +1,5 @@
 #pragma once
-// The 3-DOF surface-vessel model of CyberShip II (SCENARIO.md, section 1), as
+// The 3-DOF surface-vessel model of CyberShip II (docs/scenario.md, section 1), as
 // the paper prints it:
 //
 //   kinematics (1):  eta_dot = R(psi) nu,   eta = [x, y, psi],  nu = [u, v, r]

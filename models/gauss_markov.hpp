@@ -1,5 +1,5 @@
 #pragma once
-// The first-order Gauss-Markov ocean disturbance of SCENARIO.md, section 2:
+// The first-order Gauss-Markov ocean disturbance of docs/scenario.md, section 2:
 //
 //   b_dot = -b / T + w(t),   tau_w = b,   b(0) = 0
 //

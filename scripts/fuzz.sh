@@ -20,7 +20,7 @@ build_dir=${FLOTILLA_FUZZ_BUILD_DIR:-build-fuzz}
 
 # Clang and its libFuzzer/sanitizer runtimes, when missing (on top of scripts/setup.sh's packages).
 # Clang 16, not Debian's default 14: Clang 14 rejects lambdas that capture structured bindings
-# (C++20 P1091/P1381, used in framework/metrics.cpp), which Clang 16 accepts. libomp: SUNDIALS'
+# (C++20 P1091/P1381, used in framework/studies/metrics.cpp), which Clang 16 accepts. libomp: SUNDIALS'
 # CMake config needs OpenMP for the compiler in use.
 packages=(clang-16 libclang-rt-16-dev libomp-16-dev)
 missing=()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Sets up the machine, builds Flotilla (Release) and runs the main job: the paper's
-# comparison of PNDSC against NDSC (SCENARIO.md), into out/paper/ (comparison.md, the
+# comparison of PNDSC against NDSC (docs/scenario.md), into out/paper/ (comparison.md, the
 # runs in out/paper/<choice>/, Figures 4-8 in out/paper/figures/), its Section 4
 # (relative positions only against velocity information) into out/paper_position/,
 # the three sweep studies of diagrams/paper/studies into out/studies/<study>/ (across the

@@ -85,7 +85,7 @@ void FormationOptions::add_to(CLI::App& app) {
   app.add_option("--seed", seed, "seed of the initial offsets and of the disturbances")
       ->capture_default_str();
   app.add_option("--t-final", t_final, "final time [s]")->capture_default_str();
-  app.add_option("--linear-solver", overrides.linear_solver, "the solver section's linear_solver")
+  app.add_option("--linear-solver", linear_solver, "the solver section's linear_solver")
       ->capture_default_str();
   auto* full = app.add_flag("--full-log", full_log, "log every vessel (default for N <= 20)");
   auto* summary =

@@ -18,7 +18,7 @@ using Eigen::Vector3d;
 using Basis = Eigen::Matrix<double, FormationBaseline::kBasisSize, 1>;
 using Weights = Eigen::Matrix<double, FormationBaseline::kBasisSize, 3>;  // W_hat, s x n
 
-// The parameters of diagrams/paper/formation.json and subsystems/vessel.json (SCENARIO.md).
+// The parameters of diagrams/paper/formation.json and subsystems/vessel.json (docs/scenario.md).
 constexpr double kLeaderRadius = 4.0;    // section 4: a circle of radius 4 m
 constexpr double kLeaderRate = 0.1;      // at 0.1 rad/s
 const Vector3d kK1(2.0, 2.0, 2.0);       // k_i1, (11)

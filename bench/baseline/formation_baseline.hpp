@@ -9,7 +9,7 @@
 // integrates with the framework's own integrator (make_integrator) and mirrors
 // Simulator::run's event loop (noise hits, stop times, re-initialisation, output grid).
 //
-// Equation numbers (n) are the paper's, as SCENARIO.md cites them.
+// Equation numbers (n) are the paper's, as docs/scenario.md cites them.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -54,7 +54,7 @@ class FormationBaseline final : public OdeSystem {
   };
   static constexpr int offset(int vessel, Field field) { return vessel * kStatesPerVessel + field; }
 
-  // The parameters of diagrams/paper/formation.json (SCENARIO.md sections 1 to 5, the
+  // The parameters of diagrams/paper/formation.json (docs/scenario.md sections 1 to 5, the
   // paper's values) with noise seed `seed` (vessel i draws from seed + i - 1); the vessel
   // model read from `model_file` (models/cybership2.json), as the diagram's $include does.
   explicit FormationBaseline(const std::string& model_file, std::uint64_t seed = 1);

@@ -1,5 +1,5 @@
 #pragma once
-// The platform-independent random numbers of Flotilla (SCENARIO.md, section 2).
+// The platform-independent random numbers of Flotilla (docs/scenario.md, section 2).
 //
 // std::normal_distribution is implementation-defined, so noise is drawn from
 // this generator instead, fixed bit for bit:

@@ -30,7 +30,7 @@ TEST(PaperSection4, PositionOnlyTracksAndOmegaHatFollowsOmega) {
   EXPECT_LT(position["eF_max_last20"].get<double>(), 0.05);
   // omega_hat follows omega after the transient: over the last 20 s the RMS error is
   // under 10 % of omega's RMS (the leakage k_omega biases omega_hat by about 3 %,
-  // SCENARIO.md section 6).
+  // docs/scenario.md section 7).
   double error2 = 0.0, scale2 = 0.0;
   for (int axis = 0; axis < 3; ++axis) {
     error2 += std::pow(position["om1_rms_error_last20"][axis].get<double>(), 2);

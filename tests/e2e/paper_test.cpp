@@ -1,4 +1,4 @@
-// The paper's study end to end (SCENARIO.md): PNDSC against NDSC over the full 70 s,
+// The paper's study end to end (docs/scenario.md): PNDSC against NDSC over the full 70 s,
 // through `flotilla compare` as the README runs it.
 #include <gtest/gtest.h>
 

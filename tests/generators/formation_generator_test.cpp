@@ -90,7 +90,7 @@ std::string error_of(F&& f) {
 // Communication graphs.
 
 TEST(FormationGenerator, TreeOfFiveIsScenarioGraph) {
-  // SCENARIO.md section 3: leader -> 2, 2 -> 1, 2 -> 3, 1 -> 4, 3 -> 5.
+  // docs/scenario.md section 3: leader -> 2, 2 -> 1, 2 -> 3, 1 -> 4, 3 -> 5.
   const std::vector<VesselLinks> graph = communication_graph(5, Topology::kTree);
   const int neighbor[] = {2, 0, 2, 1, 3};
   const bool leader[] = {false, true, false, false, false};
@@ -218,7 +218,7 @@ TEST(FormationGenerator, BadSpecificationsAreRejectedWithTheirValue) {
 
 TEST(FormationGenerator, CircleOfFiveIsThePapersFormation) {
   const std::vector<Offset> p = formation_offsets(FormationSpec{});
-  // SCENARIO.md section 4, evaluated by the loader from formation.json's expressions: the
+  // docs/scenario.md section 4, evaluated by the loader from formation.json's expressions: the
   // same numbers bit for bit (both are the same libm calls on the same angles).
   const LoadedDiagram paper = load_diagram(paper_formation());
   ASSERT_EQ(p.size(), 5u);

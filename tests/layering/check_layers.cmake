@@ -33,6 +33,7 @@ check_directory(framework/io "${allowed_io}")
 check_directory(framework/studies "${allowed_studies}")
 check_directory(blocks "${allowed_engine}")
 check_directory(generators "${allowed_engine}")
+check_directory(models "${allowed_engine}")
 
 list(LENGTH violations count)
 if(count GREATER 0)

@@ -1,4 +1,4 @@
-// The CyberShip II model (SCENARIO.md, section 1) and the Gauss-Markov disturbance
+// The CyberShip II model (docs/scenario.md, section 1) and the Gauss-Markov disturbance
 // specification (section 2): the model files, C(nu), D(nu), R(psi), the lumped
 // uncertainty (14), and the errors of a malformed model.
 #include <gtest/gtest.h>
@@ -32,7 +32,7 @@ const Eigen::Vector3d kNu(0.4, -0.25, 0.3);
 constexpr double kPsi = 0.7;
 const Eigen::Vector3d kTauW(0.8, -0.6, 0.15);
 
-// C(nu) and D(nu) of the paper, written out from SCENARIO.md, section 1.
+// C(nu) and D(nu) of the paper, written out from docs/scenario.md, section 1.
 Eigen::Matrix3d paper_coriolis(const Eigen::Vector3d& nu) {
   const double u = nu[0], v = nu[1], r = nu[2];
   const double c13 = -33.8 * v - 1.0948 * r;
