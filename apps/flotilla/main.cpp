@@ -146,10 +146,6 @@ int blocks_command(const std::string& only) {
                 << p.doc << "\n";
     std::cout << "\n";
   }
-  std::cout << "Inport  [subsystem]  exports an input of a subsystem file\n"
-               "    param width : integer = 1\n"
-               "Outport  [subsystem]  exports an output of a subsystem file\n"
-               "    param width : integer = 1\n";
   if (!found && !only.empty()) throw flotilla::DiagramError(registry.unknown_type_message(only));
   return 0;
 }

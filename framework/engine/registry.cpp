@@ -5,8 +5,39 @@
 
 namespace flotilla {
 
+namespace {
+
+// Inport and Outport are ports of a subsystem file, not blocks: the diagram loader makes
+// them builder ports (DiagramBuilder::add_port). They are registered for their
+// documentation and so that their names are known types.
+BlockType port_type(bool input) {
+  BlockType t;
+  t.name = input ? "Inport" : "Outport";
+  t.category = "subsystem";
+  t.summary =
+      input ? "exports an input of a subsystem file" : "exports an output of a subsystem file";
+  t.params = {{"width", "integer", "1", "the width of the signal"}};
+  if (input)
+    t.outputs = {{"y", "width", "the signal that drives the subsystem's input"}};
+  else
+    t.inputs = {{"u", "width", "the signal that the subsystem outputs"}};
+  const std::string name = t.name;
+  t.make = [name](const Params& p) -> std::unique_ptr<Block> {
+    throw DiagramError(p.where() + ": " + name +
+                       " is a port of a subsystem file; only the diagram loader makes it");
+  };
+  return t;
+}
+
+}  // namespace
+
 Registry& Registry::global() {
-  static Registry registry;
+  static Registry registry = [] {
+    Registry r;
+    r.add(port_type(true));
+    r.add(port_type(false));
+    return r;
+  }();
   return registry;
 }
 
@@ -41,7 +72,6 @@ std::string join_names(const std::vector<ParamDoc>& params) {
 std::string Registry::unknown_type_message(const std::string& type_name) const {
   std::vector<std::string> known;
   for (const auto& [name, t] : types_) known.push_back(name);
-  known.insert(known.end(), {"Inport", "Outport"});
   return "unknown block type '" + type_name + "' (known types: " + join_or_none(known) +
          "; `flotilla blocks` lists them)";
 }

@@ -13,6 +13,10 @@
 //
 // Block libraries are linked as object libraries, so these static registrations
 // are never dropped by the linker.
+//
+// Inport and Outport, the ports of a subsystem file, are registered here (category
+// "subsystem") for their documentation and as known type names; the diagram loader makes
+// them ports of the builder, and Registry::make refuses them.
 #include <functional>
 #include <map>
 #include <memory>
