@@ -22,6 +22,12 @@ void DiagramError::add_instance(InstanceFrame frame) {
   compose();
 }
 
+void DiagramError::locate_if_unlocated(SourceLocation where) {
+  if (location_) return;
+  location_ = std::move(where);
+  compose();
+}
+
 void DiagramError::compose() {
   text_ = location_ && !location_->empty() ? location_->text() + ": " + message_ : message_;
   for (const auto& frame : instances_)

@@ -53,6 +53,9 @@ class DiagramError : public Error {
 
   // Adds the instance that brought the erring file in (called as the error leaves it).
   void add_instance(InstanceFrame frame);
+  // Locates an error raised without a location (by Params, a block, the builder's loop
+  // check) in the file being loaded; an error with a location keeps it.
+  void locate_if_unlocated(SourceLocation where);
 
   const char* what() const noexcept override { return text_.c_str(); }
 

@@ -78,4 +78,34 @@ void validate(const SolverSettings& s) {
     fail("linear_solver", "must be auto or none with rk4, which is explicit");
 }
 
+SolverSettings solver_settings_from(const Params& p) {
+  SolverSettings s;
+  // A name (p.string names the key if it is not a string), parsed; a bad one named at key.
+  auto named = [&p](const char* key, auto parse) {
+    const std::string name = p.string(key);
+    try {
+      return parse(name);
+    } catch (const DiagramError& e) {
+      throw p.error(key, e.message());
+    }
+  };
+  if (p.has("method")) s.method = named("method", parse_method);
+  if (p.has("linear_solver")) s.linear_solver = named("linear_solver", parse_linear_solver);
+  s.relative_tolerance = p.scalar("rtol", s.relative_tolerance);
+  s.absolute_tolerance = p.scalar("atol", s.absolute_tolerance);
+  s.max_step = p.scalar("max_step", s.max_step);
+  s.initial_step = p.scalar("initial_step", s.initial_step);
+  s.max_steps = static_cast<long>(p.integer("max_steps", s.max_steps));
+  s.rk4_step = p.scalar("rk4_step", s.rk4_step);
+  s.start_time = p.scalar("t_start", s.start_time);
+  s.final_time = p.scalar("t_final", s.final_time);
+  s.output_interval = p.scalar("output_interval", s.output_interval);
+  try {
+    validate(s);
+  } catch (const SolverSettingError& e) {
+    throw p.error(e.key(), e.message());
+  }
+  return s;
+}
+
 }  // namespace flotilla

@@ -3,6 +3,7 @@
 #include <string>
 
 #include "framework/engine/error.hpp"
+#include "framework/engine/params.hpp"
 
 namespace flotilla {
 
@@ -54,5 +55,11 @@ class SolverSettingError : public DiagramError {
 
 // Throws SolverSettingError when a value is out of range (non-positive tolerance, ...).
 void validate(const SolverSettings& settings);
+
+// The settings a diagram's "solver" object gives (its values resolved: plain numbers and
+// strings; keys method, linear_solver, rtol, atol, max_step, initial_step, max_steps,
+// rk4_step, t_start, t_final, output_interval), the others at their defaults, validated.
+// Errors name the setting: p.error(key, ...), "<p.where()>/rtol: rtol must be ...".
+SolverSettings solver_settings_from(const Params& p);
 
 }  // namespace flotilla
