@@ -2,7 +2,7 @@
 // Human-readable views of a built diagram: `flotilla check` and `flotilla graph`.
 #include <string>
 
-#include "framework/io/json_loader.hpp"
+#include "framework/io/loaded_diagram.hpp"
 
 namespace flotilla {
 

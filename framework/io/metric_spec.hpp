@@ -18,9 +18,11 @@
 // "column" gives one result, "columns" a list of them. The window is [from, to]
 // ("from", "to" in seconds) or the last T seconds ("last": T); default the whole run.
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
+#include "framework/engine/error.hpp"
 #include "framework/engine/params.hpp"
 
 namespace flotilla {
@@ -46,10 +48,15 @@ struct MetricSpec {
   std::string description;
 };
 
-// Parses a "metrics" section; throws DiagramError naming `where` and the metric's path.
-std::vector<MetricSpec> parse_metrics(const Json& section, const std::string& where);
+// Parses a "metrics" section (at `where`); throws DiagramError at the offending value.
+std::vector<MetricSpec> parse_metrics(const Json& section, const SourceLocation& where);
 
 // The columns a set of metrics reads (to check them against a log).
 std::vector<std::string> metric_columns(const std::vector<MetricSpec>& metrics);
+
+// Checks that every column the metrics read is one of the `logged` columns; throws
+// DiagramError at the metric (`where` locates the section).
+void check_metric_columns(const std::vector<MetricSpec>& metrics,
+                          const std::set<std::string>& logged, const SourceLocation& where);
 
 }  // namespace flotilla

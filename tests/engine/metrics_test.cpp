@@ -17,7 +17,8 @@ CsvTable table() {
 }
 
 Json compute(const std::string& spec_json) {
-  return compute_metrics(parse_metrics(Json::parse(spec_json), "test.json: /metrics"), table());
+  return compute_metrics(
+      parse_metrics(Json::parse(spec_json), SourceLocation{"test.json", "/metrics"}), table());
 }
 
 TEST(Metrics, SingleColumnOperations) {
@@ -61,7 +62,7 @@ TEST(Metrics, TimeWindows) {
 TEST(Metrics, BadSpecificationsNameThePath) {
   auto message = [](const std::string& spec) {
     try {
-      parse_metrics(Json::parse(spec), "test.json: /metrics");
+      parse_metrics(Json::parse(spec), SourceLocation{"test.json", "/metrics"});
     } catch (const DiagramError& e) {
       return std::string(e.what());
     }

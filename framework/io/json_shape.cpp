@@ -1,0 +1,55 @@
+#include "framework/io/json_shape.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <vector>
+
+#include "framework/engine/format.hpp"
+
+namespace flotilla {
+
+std::string type_name(const Json& v) {
+  if (v.is_null()) return "null";
+  if (v.is_boolean()) return "a boolean";
+  if (v.is_number()) return "a number";
+  if (v.is_string()) return "a string";
+  if (v.is_array()) return "an array";
+  return "an object";
+}
+
+bool is_identifier(const std::string& s) {
+  if (s.empty() || s.size() > 256) return false;
+  auto alpha = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
+  if (!alpha(s[0])) return false;
+  return std::all_of(s.begin(), s.end(), [&](char c) {
+    return alpha(c) || std::isdigit(static_cast<unsigned char>(c));
+  });
+}
+
+void check_object(const Json& v, const SourceLocation& at, const std::string& expected,
+                  const std::set<std::string>& allowed) {
+  if (!v.is_object())
+    throw DiagramError(at.pointer.empty() ? SourceLocation{at.file, "/"} : at,
+                       "expected " + expected + ", got " + type_name(v));
+  for (const auto& [k, value] : v.items())
+    if (!allowed.count(k))
+      throw DiagramError(
+          at / ("/" + k),
+          "unknown key '" + k + "' (allowed here: " +
+              join_or_none(std::vector<std::string>(allowed.begin(), allowed.end())) + ")");
+}
+
+std::string string_at(const Json& obj, const std::string& key, const SourceLocation& at) {
+  const Json& v = obj.at(key);
+  if (!v.is_string())
+    throw DiagramError(at / ("/" + key), "expected a string, got " + type_name(v));
+  return v.get<std::string>();
+}
+
+const Json& array_at(const Json& obj, const std::string& key, const SourceLocation& at) {
+  const Json& v = obj.at(key);
+  if (!v.is_array()) throw DiagramError(at / ("/" + key), "expected an array, got " + type_name(v));
+  return v;
+}
+
+}  // namespace flotilla

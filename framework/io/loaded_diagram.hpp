@@ -1,0 +1,46 @@
+#pragma once
+// What loading a diagram gives (LoadedDiagram: the built System, its solver settings, log,
+// variants, parameters, metrics and figures) and what it takes besides the file
+// (LoadOptions: the command line's variant choices and parameter values).
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "framework/engine/params.hpp"
+#include "framework/engine/solver_settings.hpp"
+#include "framework/engine/system.hpp"
+#include "framework/io/metric_spec.hpp"
+
+namespace flotilla {
+
+struct LoadOptions {
+  // Variant choices by variant name ("adaptation") or by path ("vessel1/adaptation");
+  // these win over the file's defaults and the instances' bindings.
+  std::map<std::string, std::string> variants;
+  // Values for the top-level file's parameters.
+  std::map<std::string, Json> parameters;
+};
+
+struct VariantInfo {
+  std::string path;    // e.g. "vessel1/adaptation" ("adaptation" at top level)
+  std::string name;    // e.g. "adaptation"
+  std::string choice;  // the active choice
+  std::vector<std::string> choices;
+  std::string origin;  // file and JSON path of its declaration
+};
+
+struct LoadedDiagram {
+  std::string file;
+  std::string name;
+  std::string description;
+  System system;
+  SolverSettings solver;
+  std::vector<std::pair<std::string, std::string>> log;  // column -> flattened signal reference
+  std::vector<VariantInfo> variants;                     // every active variant, in file order
+  Json parameters = Json::object();                      // the top-level parameters, evaluated
+  std::vector<MetricSpec> metrics;                       // what a run reports (metrics.json)
+  Json figures = Json::object();                         // figures of comparisons, by variant
+};
+
+}  // namespace flotilla
