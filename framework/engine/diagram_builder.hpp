@@ -1,8 +1,13 @@
 #pragma once
 // Assembles a diagram from leaf blocks, subsystem ports and connections, then
-// builds it: checks every connection and width, finds algebraic loops on the
-// port graph (naming every block and port of the cycle), lays out the buffers
-// and computes the execution order.
+// builds it into a System in four stages:
+//   1. resolve connections (wiring.hpp): each "block.port" to a port, widths checked,
+//      inputs connected twice reported;
+//   2. check that every input is connected (wiring.hpp);
+//   3. schedule (schedule.hpp): the execution order and the initialisation order,
+//      reporting an algebraic or initialisation loop by every port of its cycle;
+//   4. lay out the buffers (buffer_layout.hpp): offsets, sample times, signal names,
+//      subsystem ports removed.
 //
 // Names are flat paths: a subsystem instance "vessel1" contributes blocks
 // "vessel1/kinetics", ... The JSON loader flattens subsystems into one builder;
@@ -20,6 +25,7 @@
 
 #include "framework/engine/block.hpp"
 #include "framework/engine/error.hpp"
+#include "framework/engine/flat_diagram.hpp"
 #include "framework/engine/system.hpp"
 
 namespace flotilla {
@@ -38,29 +44,15 @@ class DiagramBuilder {
   // has one port of that direction).
   void connect(const std::string& from, const std::string& to, SourceLocation origin = {});
 
-  bool has(const std::string& name) const;
-
   // Throws DiagramError for unknown blocks or ports, width mismatches, inputs left
-  // unconnected or connected twice, and algebraic loops.
+  // unconnected or connected twice, algebraic and initialisation loops, and buffers too
+  // large.
   System build() &&;
 
  private:
-  struct Entry {
-    std::string name;
-    SourceLocation origin;
-    std::unique_ptr<Block> block;
-    std::string type;
-    bool is_port = false;
-    std::string description;
-  };
-  struct Connection {
-    std::string from;
-    std::string to;
-    SourceLocation origin;
-  };
-  std::vector<Entry> entries_;
+  std::vector<DiagramEntry> entries_;
   std::unordered_map<std::string, int> entry_index_;  // by name: duplicates found in O(1)
-  std::vector<Connection> connections_;
+  std::vector<DiagramConnection> connections_;
 };
 
 }  // namespace flotilla

@@ -1,10 +1,16 @@
 #include "framework/engine/system.hpp"
 
 #include <charconv>
+#include <utility>
 
 #include "framework/engine/error.hpp"
 
 namespace flotilla {
+
+System::System(SystemBlueprint blueprint) : parts_(std::move(blueprint)) {
+  for (std::size_t b = 0; b < parts_.blocks.size(); ++b)
+    block_index_.emplace(parts_.blocks[b].name, static_cast<int>(b));
+}
 
 int System::find_block(const std::string& name) const {
   auto it = block_index_.find(name);
@@ -30,13 +36,13 @@ SignalSlice System::signal(const std::string& reference) const {
     base = reference.substr(0, open);
     range = reference.substr(open + 1, reference.size() - open - 2);
   }
-  auto it = signal_names_.find(base);
-  if (it == signal_names_.end() && base.find('.') == std::string::npos) {
+  auto it = parts_.signal_names.find(base);
+  if (it == parts_.signal_names.end() && base.find('.') == std::string::npos) {
     // "block" alone: the block's only output.
     const std::string prefix = base + ".";
     int matches = 0;
-    for (auto jt = signal_names_.lower_bound(prefix);
-         jt != signal_names_.end() && jt->first.compare(0, prefix.size(), prefix) == 0; ++jt)
+    for (auto jt = parts_.signal_names.lower_bound(prefix);
+         jt != parts_.signal_names.end() && jt->first.compare(0, prefix.size(), prefix) == 0; ++jt)
       if (jt->first.find('.', prefix.size()) == std::string::npos) {
         it = jt;
         ++matches;
@@ -44,15 +50,15 @@ SignalSlice System::signal(const std::string& reference) const {
     if (matches > 1)
       throw DiagramError("signal '" + reference + "': block '" + base +
                          "' has several outputs; name one as 'block.port'");
-    if (matches == 0) it = signal_names_.end();
+    if (matches == 0) it = parts_.signal_names.end();
   }
-  if (it == signal_names_.end()) {
+  if (it == parts_.signal_names.end()) {
     const auto dot = base.rfind('.');
     const std::string block = dot == std::string::npos ? base : base.substr(0, dot);
     std::string ports;
     const std::string prefix = block + ".";
-    for (auto jt = signal_names_.lower_bound(prefix);
-         jt != signal_names_.end() && jt->first.compare(0, prefix.size(), prefix) == 0; ++jt)
+    for (auto jt = parts_.signal_names.lower_bound(prefix);
+         jt != parts_.signal_names.end() && jt->first.compare(0, prefix.size(), prefix) == 0; ++jt)
       if (jt->first.find('.', prefix.size()) == std::string::npos)
         ports += (ports.empty() ? "" : ", ") + jt->first.substr(prefix.size());
     if (ports.empty()) throw DiagramError("signal '" + reference + "': no block '" + block + "'");
@@ -113,32 +119,33 @@ std::string structural_difference(const SystemBlock& a, const SystemBlock& b) {
 }  // namespace
 
 std::vector<OutputStep> System::signal_writers() const {
-  std::vector<OutputStep> writers(static_cast<std::size_t>(signal_size_), OutputStep{-1, -1});
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
-    const auto& outs = blocks_[b].block->output_ports();
+  std::vector<OutputStep> writers(static_cast<std::size_t>(parts_.signal_size), OutputStep{-1, -1});
+  for (std::size_t b = 0; b < parts_.blocks.size(); ++b) {
+    const auto& outs = parts_.blocks[b].block->output_ports();
     for (std::size_t p = 0; p < outs.size(); ++p)
       for (int k = 0; k < outs[p].width; ++k)
-        writers[static_cast<std::size_t>(blocks_[b].output_offsets[p] + k)] = {static_cast<int>(b),
-                                                                               static_cast<int>(p)};
+        writers[static_cast<std::size_t>(parts_.blocks[b].output_offsets[p] + k)] = {
+            static_cast<int>(b), static_cast<int>(p)};
   }
   return writers;
 }
 
 void System::take_blocks_from(System&& other) {
-  if (other.blocks_.size() != blocks_.size())
-    throw DiagramError("the diagram has " + std::to_string(other.blocks_.size()) +
-                       " blocks with these parameters, " + std::to_string(blocks_.size()) +
+  if (other.parts_.blocks.size() != parts_.blocks.size())
+    throw DiagramError("the diagram has " + std::to_string(other.parts_.blocks.size()) +
+                       " blocks with these parameters, " + std::to_string(parts_.blocks.size()) +
                        " without: parameters may not change its structure");
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
-    const std::string why = structural_difference(blocks_[b], other.blocks_[b]);
+  for (std::size_t b = 0; b < parts_.blocks.size(); ++b) {
+    const std::string why = structural_difference(parts_.blocks[b], other.parts_.blocks[b]);
     if (!why.empty())
-      throw DiagramError("block '" + blocks_[b].name + "' (" + blocks_[b].origin +
+      throw DiagramError("block '" + parts_.blocks[b].name + "' (" + parts_.blocks[b].origin +
                          ") changes structure with these parameters: " + why);
   }
-  if (other.order_ != order_ || other.sample_times_ != sample_times_)
+  if (other.parts_.execution_order != parts_.execution_order ||
+      other.parts_.sample_times != parts_.sample_times)
     throw DiagramError("the execution order or the sample times change with these parameters");
-  for (std::size_t b = 0; b < blocks_.size(); ++b)
-    blocks_[b].block = std::move(other.blocks_[b].block);
+  for (std::size_t b = 0; b < parts_.blocks.size(); ++b)
+    parts_.blocks[b].block = std::move(other.parts_.blocks[b].block);
 }
 
 }  // namespace flotilla

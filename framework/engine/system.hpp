@@ -1,11 +1,14 @@
 #pragma once
 // A built diagram: the flattened leaf blocks, where each port's values live in
 // the one contiguous signal buffer, where each block's states live in the state
-// vectors, and the one execution order. Built once by DiagramBuilder::build(),
-// it is const structure that serves any number of simulations.
+// vectors, and two orders of output computation: the execution order (every
+// output evaluation while simulating) and the initialisation order (the pass
+// before the first step that sets the initial states, in which blocks whose
+// initial state comes from their inputs wait for those inputs). Made from a
+// SystemBlueprint by DiagramBuilder::build(), it is const structure that serves
+// any number of simulations.
 #include <map>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -41,26 +44,44 @@ struct SignalSlice {
   int width = 0;
 };
 
-class System {
- public:
-  const std::vector<SystemBlock>& blocks() const { return blocks_; }
-  const std::vector<OutputStep>& execution_order() const { return order_; }
+// Everything a System is made of, laid out by DiagramBuilder::build() (offsets in
+// the blocks, orders by index into `blocks`).
+struct SystemBlueprint {
+  std::vector<SystemBlock> blocks;
+  // Order of the outputs' computation while simulating: each output after the
+  // outputs its direct feedthrough reads.
+  std::vector<OutputStep> execution_order;
   // Order of the initialisation pass, in which blocks whose initial state comes
   // from their inputs act as direct feedthrough.
-  const std::vector<OutputStep>& initialization_order() const { return init_order_; }
-  const std::vector<SampleTime>& sample_times() const { return sample_times_; }
+  std::vector<OutputStep> initialization_order;
+  std::vector<SampleTime> sample_times;             // the distinct sample times, first use first
+  std::map<std::string, SignalSlice> signal_names;  // every output port by "block.port"
+  int signal_size = 0;
+  int state_size = 0;
+  int discrete_size = 0;
+};
 
-  int signal_size() const { return signal_size_; }
-  int state_size() const { return state_size_; }
-  int discrete_state_size() const { return discrete_size_; }
+class System {
+ public:
+  System() = default;  // no blocks
+  explicit System(SystemBlueprint blueprint);
+
+  const std::vector<SystemBlock>& blocks() const { return parts_.blocks; }
+  const std::vector<OutputStep>& execution_order() const { return parts_.execution_order; }
+  const std::vector<OutputStep>& initialization_order() const {
+    return parts_.initialization_order;
+  }
+  const std::vector<SampleTime>& sample_times() const { return parts_.sample_times; }
+
+  int signal_size() const { return parts_.signal_size; }
+  int state_size() const { return parts_.state_size; }
+  int discrete_state_size() const { return parts_.discrete_size; }
 
   int find_block(const std::string& name) const;  // -1 if absent
   // Resolves "block.port", "block.port[i]" or "block.port[i:j]" (j exclusive), and
   // "block" for a block with one output; subsystem ports resolve through to their driver.
   // Throws DiagramError naming what was not found.
   SignalSlice signal(const std::string& reference) const;
-  // Every output port by its name "block.port" (subsystem ports included).
-  const std::map<std::string, SignalSlice>& signals() const { return signal_names_; }
 
   // For each element of the signal buffer, the block and output port that write it
   // (block -1 for an element no port writes).
@@ -73,16 +94,8 @@ class System {
   void take_blocks_from(System&& other);
 
  private:
-  friend class DiagramBuilder;
-  std::vector<SystemBlock> blocks_;
-  std::vector<OutputStep> order_;
-  std::vector<OutputStep> init_order_;
-  std::vector<SampleTime> sample_times_;
-  std::map<std::string, SignalSlice> signal_names_;
-  std::map<std::string, int> block_index_;
-  int signal_size_ = 0;
-  int state_size_ = 0;
-  int discrete_size_ = 0;
+  SystemBlueprint parts_;
+  std::map<std::string, int> block_index_;  // index into parts_.blocks, by name
 };
 
 }  // namespace flotilla

@@ -1,0 +1,169 @@
+#include "framework/engine/schedule.hpp"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+#include <string>
+
+namespace flotilla {
+
+namespace {
+
+// The scheduling nodes, numbered by entry and port, and the node that computes each
+// output port: node_of[entry][port].
+struct NodeGraph {
+  std::vector<ScheduleNode> nodes;
+  std::vector<std::vector<int>> node_of;
+};
+
+NodeGraph make_nodes(const std::vector<DiagramEntry>& entries) {
+  NodeGraph g;
+  g.node_of.resize(entries.size());
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    const Block& b = *entries[i].block;
+    const int entry = static_cast<int>(i);
+    const int np = static_cast<int>(b.output_ports().size());
+    g.node_of[i].assign(static_cast<std::size_t>(np), -1);
+    if (b.outputs_per_port() || entries[i].is_port) {
+      for (int p = 0; p < np; ++p) {
+        g.node_of[i][p] = static_cast<int>(g.nodes.size());
+        g.nodes.push_back({entry, p});
+      }
+    } else {
+      const int id = static_cast<int>(g.nodes.size());
+      g.nodes.push_back({entry, -1});
+      for (int p = 0; p < np; ++p) g.node_of[i][p] = id;
+    }
+  }
+  return g;
+}
+
+// An edge into a node from the node `from_node`, through one connection (the driving
+// output, the input it feeds).
+struct Edge {
+  int from_node;
+  PortId driver;
+  PortId input;
+};
+
+// The inputs that node `node` waits for, ascending.
+std::vector<int> awaited_inputs(const Block& b, const ScheduleNode& node, bool initialization) {
+  std::vector<int> inputs;
+  for (int p = 0; p < static_cast<int>(b.output_ports().size()); ++p) {
+    if (node.port >= 0 && p != node.port) continue;
+    for (int in : b.output_ports()[p].feedthrough_inputs) inputs.push_back(in);
+  }
+  if (initialization && b.initial_state_from_inputs())
+    for (int in = 0; in < static_cast<int>(b.input_ports().size()); ++in) inputs.push_back(in);
+  std::sort(inputs.begin(), inputs.end());
+  inputs.erase(std::unique(inputs.begin(), inputs.end()), inputs.end());
+  return inputs;
+}
+
+// preds[node]: the edges into each node.
+std::vector<std::vector<Edge>> predecessors(const std::vector<DiagramEntry>& entries,
+                                            const Drivers& drivers, const NodeGraph& g,
+                                            bool initialization) {
+  std::vector<std::vector<Edge>> preds(g.nodes.size());
+  for (std::size_t v = 0; v < g.nodes.size(); ++v) {
+    const ScheduleNode& node = g.nodes[v];
+    for (int in : awaited_inputs(*entries[node.entry].block, node, initialization)) {
+      const PortId d = drivers[node.entry][in];
+      preds[v].push_back({g.node_of[d.entry][d.port], d, {node.entry, in}});
+    }
+  }
+  return preds;
+}
+
+// Kahn's algorithm, the smallest ready node first. Leaves in `indegree` the edges
+// still unsatisfied: nodes with indegree > 0 are on or behind a cycle.
+std::vector<int> topological_order(const std::vector<std::vector<Edge>>& preds,
+                                   std::vector<int>& indegree) {
+  const std::size_t n = preds.size();
+  std::vector<std::vector<int>> succs(n);
+  indegree.assign(n, 0);
+  for (std::size_t v = 0; v < n; ++v)
+    for (const Edge& e : preds[v]) {
+      succs[e.from_node].push_back(static_cast<int>(v));
+      ++indegree[v];
+    }
+  std::priority_queue<int, std::vector<int>, std::greater<>> ready;
+  for (std::size_t v = 0; v < n; ++v)
+    if (indegree[v] == 0) ready.push(static_cast<int>(v));
+  std::vector<int> order;
+  while (!ready.empty()) {
+    const int v = ready.top();
+    ready.pop();
+    order.push_back(v);
+    for (int w : succs[v])
+      if (--indegree[w] == 0) ready.push(w);
+  }
+  return order;
+}
+
+// One cycle among the unsorted nodes, as its edges in the direction of the signal:
+// walks predecessors from the first unsorted node until a node repeats.
+std::vector<Edge> find_cycle(const std::vector<std::vector<Edge>>& preds,
+                             const std::vector<int>& indegree) {
+  std::vector<int> position(preds.size(), -1);
+  int v = 0;
+  while (indegree[v] == 0) ++v;
+  std::vector<Edge> walk;
+  std::vector<int> visited;
+  while (position[v] < 0) {
+    position[v] = static_cast<int>(visited.size());
+    visited.push_back(v);
+    for (const Edge& e : preds[v])
+      if (indegree[e.from_node] > 0) {
+        walk.push_back(e);
+        v = e.from_node;
+        break;
+      }
+  }
+  // walk[k] is the edge into visited[k]; the cycle is visited[position[v]..].
+  std::vector<Edge> cycle(walk.begin() + position[v], walk.end());
+  std::reverse(cycle.begin(), cycle.end());
+  return cycle;
+}
+
+[[noreturn]] void report_cycle(const std::vector<DiagramEntry>& entries,
+                               const std::vector<Edge>& cycle, bool initialization) {
+  std::string chain;
+  for (const Edge& e : cycle)
+    chain += (chain.empty() ? "" : ", ") + port_label(entries, e.driver, true) + " -> " +
+             port_label(entries, e.input, false);
+  if (initialization)
+    throw DiagramError(
+        "initialisation loop: " + chain +
+        " (a block that takes its initial state from its input depends, at t0, on itself)");
+  throw DiagramError("algebraic loop: " + chain +
+                     " (every block on this cycle feeds its input directly through to its "
+                     "output; break it with a block that has state, e.g. UnitDelay, "
+                     "Integrator or FirstOrderFilter)");
+}
+
+std::vector<ScheduleNode> sort_nodes(const std::vector<DiagramEntry>& entries,
+                                     const Drivers& drivers, const NodeGraph& g,
+                                     bool initialization) {
+  const auto preds = predecessors(entries, drivers, g, initialization);
+  std::vector<int> indegree;
+  const std::vector<int> order = topological_order(preds, indegree);
+  if (order.size() != g.nodes.size())
+    report_cycle(entries, find_cycle(preds, indegree), initialization);
+  std::vector<ScheduleNode> out;
+  out.reserve(order.size());
+  for (int v : order) out.push_back(g.nodes[v]);
+  return out;
+}
+
+}  // namespace
+
+Schedule schedule(const std::vector<DiagramEntry>& entries, const Drivers& drivers) {
+  const NodeGraph g = make_nodes(entries);
+  Schedule s;
+  s.execution_order = sort_nodes(entries, drivers, g, false);
+  s.initialization_order = sort_nodes(entries, drivers, g, true);
+  return s;
+}
+
+}  // namespace flotilla
