@@ -65,4 +65,12 @@ void Block::declare_discrete_state(int size, SampleTime sample_time) {
   sample_time_ = sample_time;
 }
 
+void Block::check_declarations(const std::string& name, const SourceLocation& origin) const {
+  if (is_discrete() && continuous_state_size() > 0) {
+    const std::string message =
+        "block '" + name + "' has a sample time and continuous state; a block is one or the other";
+    throw origin.empty() ? DiagramError(message) : DiagramError(origin, message);
+  }
+}
+
 }  // namespace flotilla

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "framework/engine/context.hpp"
+#include "framework/engine/error.hpp"
 #include "framework/engine/sample_time.hpp"
 
 namespace flotilla {
@@ -64,6 +65,11 @@ class Block {
   // True when initial_conditions() reads the inputs (e.g. a filter that starts at its input).
   bool initial_state_from_inputs() const { return initial_state_from_inputs_; }
   StateCoupling state_coupling() const { return state_coupling_; }
+
+  // Checks what the constructor declared as a whole, which no single declaration can: a
+  // block has continuous state or a sample time, not both. Throws DiagramError naming the
+  // block by `name`, at `origin`. DiagramBuilder::build() calls it for every leaf block.
+  void check_declarations(const std::string& name, const SourceLocation& origin) const;
 
   // Index of a port by name, or -1.
   int input_index(const std::string& name) const;

@@ -103,6 +103,8 @@ std::vector<OutputStep> to_steps(const std::vector<DiagramEntry>& entries,
 SystemBlueprint lay_out_buffers(std::vector<DiagramEntry>& entries, const Drivers& drivers,
                                 const Schedule& schedule) {
   check_buffer_sizes(entries);
+  for (const auto& e : entries)
+    if (!e.is_port) e.block->check_declarations(e.name, e.origin);
   SystemBlueprint bp;
   std::vector<int> system_index;
   lay_out_blocks(entries, bp, system_index);

@@ -13,7 +13,8 @@ namespace flotilla {
 
 // Moves the leaf blocks out of `entries` into the blueprint, with their offsets, the
 // sample times, the signal names and both orders. Throws DiagramError, before
-// allocating anything, for a diagram whose buffers would not fit (2^27 values each).
+// allocating anything, for a diagram whose buffers would not fit (2^27 values each),
+// then for the first block whose declarations conflict (Block::check_declarations).
 SystemBlueprint lay_out_buffers(std::vector<DiagramEntry>& entries, const Drivers& drivers,
                                 const Schedule& schedule);
 

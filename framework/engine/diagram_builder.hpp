@@ -45,8 +45,8 @@ class DiagramBuilder {
   void connect(const std::string& from, const std::string& to, SourceLocation origin = {});
 
   // Throws DiagramError for unknown blocks or ports, width mismatches, inputs left
-  // unconnected or connected twice, algebraic and initialisation loops, and buffers too
-  // large.
+  // unconnected or connected twice, algebraic and initialisation loops, buffers too
+  // large, and blocks with both continuous state and a sample time.
   System build() &&;
 
  private:

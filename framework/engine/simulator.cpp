@@ -91,9 +91,6 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const SystemBlock& sb = blocks[b];
     const Block& block = *sb.block;
-    if (block.is_discrete() && block.continuous_state_size() > 0)
-      throw DiagramError(sb.origin + ": block '" + sb.name +
-                         "' has a sample time and continuous state; a block is one or the other");
     for (std::size_t i = 0; i < sb.input_offsets.size(); ++i)
       input_slices_[b].push_back(
           {signals_.data() + sb.input_offsets[i], block.input_ports()[i].width});

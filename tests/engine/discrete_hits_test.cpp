@@ -91,5 +91,29 @@ TEST(DiscreteHits, TwoRatesCoincideOnceAndKeepTheirOwnTicks) {
   EXPECT_EQ(r.stats.discrete_hits, 101 + 40 - 20);
 }
 
+// A block with a sample time and continuous state is refused when the diagram is built.
+class Hybrid final : public Block {
+ public:
+  Hybrid() {
+    declare_output("y", 1, false);
+    declare_continuous_state(1);
+    declare_discrete_state(1, SampleTime{0.1, 0.0});
+  }
+  void outputs(const Context& ctx) const override { ctx.output(0) = ctx.state(); }
+};
+
+TEST(DiscreteHits, BlockWithSampleTimeAndContinuousStateIsRefusedAtBuild) {
+  DiagramBuilder b;
+  b.add("h", std::make_unique<Hybrid>(), SourceLocation{"a.json", "/blocks/0"});
+  try {
+    std::move(b).build();
+    FAIL() << "expected a DiagramError";
+  } catch (const DiagramError& e) {
+    EXPECT_STREQ(e.what(),
+                 "a.json: /blocks/0: block 'h' has a sample time and continuous state; a block "
+                 "is one or the other");
+  }
+}
+
 }  // namespace
 }  // namespace flotilla
