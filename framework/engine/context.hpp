@@ -7,7 +7,6 @@
 // All accessors are O(1) pointer arithmetic: nothing here allocates or looks
 // anything up by name, so the right-hand-side path stays allocation-free.
 #include <Eigen/Core>
-#include <cstdint>
 #include <span>
 
 namespace flotilla {
