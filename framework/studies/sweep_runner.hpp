@@ -1,9 +1,11 @@
 #pragma once
-// Runs the cases of a sweep. One built diagram serves every case of one choice of
-// variants (variants change the structure, so each choice is built once): a case
-// re-evaluates the file with its parameter values and seed, and its blocks replace the
-// built ones only if the structure is the same (System::take_blocks_from), so that cases
-// differ only in parameters, seeds and initial states.
+// Runs the cases of a sweep. Every case loads and builds the diagram again with its
+// parameter values and seed; for each choice of variants the System built for its first
+// case is kept, and a later case's blocks move into it (System::take_blocks_from) only if
+// every block's structure is the same, so that the cases of one choice share one layout,
+// execution order and sample times and differ only in parameters, seeds and initial
+// states (a value that changes the structure fails its case). Each case runs in a
+// Simulator of its own (its own buffers and Jacobian pattern).
 #include <map>
 #include <string>
 #include <utility>

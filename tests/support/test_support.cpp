@@ -1,12 +1,14 @@
 #include "tests/support/test_support.hpp"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <vector>
 
 namespace flotilla::test {
 
@@ -27,10 +29,27 @@ std::string read_file(const std::string& path) {
   return s.str();
 }
 
+namespace {
+
+// The folders temp_dir made in this process, removed when it exits.
+struct TempDirs {
+  std::vector<fs::path> made;
+  ~TempDirs() {
+    std::error_code ec;
+    for (const auto& dir : made) fs::remove_all(dir, ec);
+  }
+};
+
+}  // namespace
+
 std::string temp_dir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("flotilla_test_" + name);
+  static TempDirs dirs;
+  // The process id keeps test runs apart that share /tmp (two checkouts, ctest -j).
+  const fs::path dir =
+      fs::temp_directory_path() / ("flotilla_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(dir);
   fs::create_directories(dir);
+  dirs.made.push_back(dir);
   return dir.string();
 }
 
