@@ -4,7 +4,6 @@
 #include <vector>
 
 #include "blocks/control/control_params.hpp"
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -58,7 +57,7 @@ FLOTILLA_REGISTER_BLOCK(dsc_filter, {
                                 "feedthrough)"},
               {"nu_r_dot", "width", "(alpha - nu_r) / gamma (direct feedthrough on alpha)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<DscFilter>(p.scalar("gamma"), detail::width_param(p, "width", 3));
+    return std::make_unique<DscFilter>(p.scalar("gamma"), p.width("width", 3));
   },
 })
 // clang-format on

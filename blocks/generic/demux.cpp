@@ -1,6 +1,5 @@
 #include "blocks/generic/demux.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -36,7 +35,7 @@ FLOTILLA_REGISTER_BLOCK(demux, {
   .inputs = {{"u", "sum of widths", "the signal to split"}},
   .outputs = {{"y1, y2, ...", "widths[i]", "consecutive parts of u (direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<Demux>(detail::integer_list(p, "widths", 1));
+    return std::make_unique<Demux>(p.widths("widths"));
   },
 })
 // clang-format on

@@ -1,6 +1,5 @@
 #include "blocks/generic/gain.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -33,7 +32,7 @@ FLOTILLA_REGISTER_BLOCK(gain, {
   .outputs = {{"y", "width, or rows of K", "K u (direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
     if (p.raw("gain").is_number())
-      return std::make_unique<Gain>(p.scalar("gain"), detail::width_param(p, "width", 1));
+      return std::make_unique<Gain>(p.scalar("gain"), p.width("width", 1));
     if (p.has("width")) throw p.error("width", "only allowed when the gain is a number");
     return std::make_unique<Gain>(p.matrix("gain"));
   },

@@ -1,6 +1,5 @@
 #include "blocks/generic/integrator.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -36,7 +35,7 @@ FLOTILLA_REGISTER_BLOCK(integrator, {
   .inputs = {{"u", "width", "the derivative"}},
   .outputs = {{"y", "width", "the state x (no feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    const int width = detail::width_param(p, "width", 1);
+    const int width = p.width("width", 1);
     if (!p.has("initial_condition"))
       return std::make_unique<Integrator>(Eigen::VectorXd::Zero(width));
     if (p.raw("initial_condition").is_number())

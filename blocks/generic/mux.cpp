@@ -1,6 +1,5 @@
 #include "blocks/generic/mux.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -34,7 +33,7 @@ FLOTILLA_REGISTER_BLOCK(mux, {
   .inputs = {{"u1, u2, ...", "widths[i]", "the parts, one per entry of widths"}},
   .outputs = {{"y", "sum of widths", "the inputs stacked in order (direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<Mux>(detail::integer_list(p, "widths", 1));
+    return std::make_unique<Mux>(p.widths("widths"));
   },
 })
 // clang-format on

@@ -1,6 +1,5 @@
 #include "blocks/generic/norm.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -24,7 +23,7 @@ FLOTILLA_REGISTER_BLOCK(norm, {
   .inputs = {{"u", "width", "input"}},
   .outputs = {{"y", "1", "the Euclidean norm of u"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<Norm>(detail::width_param(p, "width", 1));
+    return std::make_unique<Norm>(p.width("width", 1));
   },
 })
 // clang-format on

@@ -1,11 +1,10 @@
 #pragma once
-// Parameter conversions shared by the generic blocks' registry factories (widths,
-// lists of integers, vectors whose scalars broadcast to a common width) and the
+// Parameter conversions shared by the generic blocks' registry factories (lists of
+// indices, vectors whose scalars broadcast to a common width) and the
 // formatting of numbers in their error messages. Used only when a block is made,
 // never on the right-hand-side path.
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
@@ -26,23 +25,9 @@ inline double inverse_of_time_constant(double time_constant) {
   return 1.0 / time_constant;
 }
 
-// The largest width (and the largest index + 1) a parameter may give.
-inline constexpr std::int64_t kMaxWidth = 1 << 24;
-
-// An integer parameter that is a port width: 1 <= width <= kMaxWidth. Required.
-inline int width_param(const Params& p, const std::string& key) {
-  const std::int64_t w = p.integer(key);
-  if (w < 1 || w > kMaxWidth) throw p.error(key, "expected a width >= 1, got " + p.raw(key).dump());
-  return static_cast<int>(w);
-}
-
-// The same, with a fallback when the parameter is absent.
-inline int width_param(const Params& p, const std::string& key, int fallback) {
-  return p.has(key) ? width_param(p, key) : fallback;
-}
-
-// A non-empty array of integers >= min_value (a single integer is a list of one).
-inline std::vector<int> integer_list(const Params& p, const std::string& key, int min_value) {
+// A non-empty array of 0-based indices into a signal (a single integer is a list of one):
+// integers from 0 to kMaxPortWidth - 1.
+inline std::vector<int> index_list(const Params& p, const std::string& key) {
   const Json& v = p.raw(key);
   const Json items = v.is_array() ? v : Json::array({v});
   if (items.empty()) throw p.error(key, "expected a non-empty array of integers, got " + v.dump());
@@ -51,9 +36,8 @@ inline std::vector<int> integer_list(const Params& p, const std::string& key, in
     const std::string path = v.is_array() ? key + "/" + std::to_string(i) : key;
     const Json& x = items[i];
     const double d = x.is_number() ? x.get<double>() : 0.5;
-    if (std::floor(d) != d || d < min_value || d > static_cast<double>(kMaxWidth))
-      throw p.error(path,
-                    "expected an integer >= " + std::to_string(min_value) + ", got " + x.dump());
+    if (std::floor(d) != d || d < 0 || d >= static_cast<double>(kMaxPortWidth))
+      throw p.error(path, "expected an integer >= 0, got " + x.dump());
     out.push_back(static_cast<int>(d));
   }
   return out;
@@ -64,7 +48,7 @@ inline std::vector<int> integer_list(const Params& p, const std::string& key, in
 // Read each parameter afterwards with p.vector(key, width), which broadcasts a
 // number and rejects an array of another length, naming it.
 inline int broadcast_width(const Params& p, std::initializer_list<const char*> keys) {
-  if (p.has("width")) return width_param(p, "width");
+  if (p.has("width")) return p.width("width");
   std::size_t width = 1;
   for (const char* key : keys)
     if (p.has(key) && p.raw(key).is_array()) width = std::max(width, p.raw(key).size());

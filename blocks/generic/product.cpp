@@ -1,6 +1,5 @@
 #include "blocks/generic/product.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -31,7 +30,7 @@ FLOTILLA_REGISTER_BLOCK(product, {
     const std::int64_t n = p.integer("inputs", 2);
     if (n < 1 || n > 1024)
       throw p.error("inputs", "expected an integer in [1, 1024], got " + std::to_string(n));
-    return std::make_unique<Product>(static_cast<int>(n), detail::width_param(p, "width", 1));
+    return std::make_unique<Product>(static_cast<int>(n), p.width("width", 1));
   },
 })
 // clang-format on

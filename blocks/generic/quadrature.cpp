@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -37,7 +36,7 @@ FLOTILLA_REGISTER_BLOCK(quadrature, {
   .outputs = {{"integral", "1", "x = integral of ||u||^2 from 0 (no feedthrough)"},
               {"norm", "1", "sqrt(x), the truncated L2 norm of u (no feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<Quadrature>(detail::width_param(p, "width", 1));
+    return std::make_unique<Quadrature>(p.width("width", 1));
   },
 })
 // clang-format on

@@ -33,8 +33,8 @@ FLOTILLA_REGISTER_BLOCK(selector, {
   .inputs = {{"u", "width", "the signal to select from"}},
   .outputs = {{"y", "number of indices", "the selected elements (direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<Selector>(detail::integer_list(p, "indices", 0),
-                                      detail::width_param(p, "width"));
+    return std::make_unique<Selector>(detail::index_list(p, "indices"),
+                                      p.width("width"));
   },
 })
 // clang-format on

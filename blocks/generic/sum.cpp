@@ -1,6 +1,5 @@
 #include "blocks/generic/sum.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -36,7 +35,7 @@ FLOTILLA_REGISTER_BLOCK(sum, {
   .outputs = {{"y", "width", "the signed sum (direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
     return std::make_unique<Sum>(p.string("signs", "++"),
-                                 detail::width_param(p, "width", 1));
+                                 p.width("width", 1));
   },
 })
 // clang-format on

@@ -1,6 +1,5 @@
 #include "blocks/generic/zero_order_hold.hpp"
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -26,7 +25,7 @@ FLOTILLA_REGISTER_BLOCK(zero_order_hold, {
   .outputs = {{"y", "width", "u(t_k), held (direct feedthrough at the hits)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
     return std::make_unique<ZeroOrderHold>(p.sample_time("sample_time"),
-                                           detail::width_param(p, "width", 1));
+                                           p.width("width", 1));
   },
 })
 // clang-format on

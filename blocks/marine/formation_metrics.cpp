@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -17,7 +16,7 @@ Eigen::Matrix3Xd checked_offsets(const Eigen::MatrixXd& offsets) {
   if (offsets.rows() < 1 || offsets.cols() != 3)
     throw DiagramError("offsets must be an N x 3 matrix (row i = P_i, N >= 1), got " +
                        std::to_string(offsets.rows()) + "x" + std::to_string(offsets.cols()));
-  if (offsets.rows() > detail::kMaxWidth / 3)
+  if (offsets.rows() > kMaxPortWidth / 3)
     throw DiagramError("offsets: too many vessels (" + std::to_string(offsets.rows()) + ")");
   if (!offsets.allFinite()) throw DiagramError("offsets must be finite");
   return offsets.transpose();

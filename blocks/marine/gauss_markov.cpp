@@ -46,7 +46,7 @@ FLOTILLA_REGISTER_BLOCK(gauss_markov, {
     const double T = p.scalar("time_constant");
     int width = 3;
     if (p.has("width"))
-      width = detail::width_param(p, "width");
+      width = p.width("width");
     else if (p.has("initial_condition") && p.raw("initial_condition").is_array())
       width = static_cast<int>(p.vector("initial_condition").size());
     if (!p.has("initial_condition"))

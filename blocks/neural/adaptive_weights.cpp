@@ -38,9 +38,9 @@ AdaptiveWeights::AdaptiveWeights(double gamma, double leakage, Eigen::MatrixXd i
   if (s_ < 1 || n_ < 1)
     throw DiagramError("W_hat must be s x n with s, n >= 1 (basis_size, width), got " +
                        std::to_string(s_) + "x" + std::to_string(n_));
-  if (s_ * n_ > detail::kMaxWidth)
+  if (s_ * n_ > kMaxPortWidth)
     throw DiagramError("too many weights: " + std::to_string(s_) + "x" + std::to_string(n_) +
-                       " exceeds " + std::to_string(detail::kMaxWidth));
+                       " exceeds " + std::to_string(kMaxPortWidth));
   if (!initial_condition_.allFinite())
     throw DiagramError("initial_condition must have finite entries");
   declare_input("phi", static_cast<int>(s_));
@@ -100,8 +100,8 @@ FLOTILLA_REGISTER_BLOCK(adaptive_weights, {
               {"rate_norm", "1", "||W_hat_dot||_F, the Frobenius norm of the derivative "
                                  "(direct feedthrough on phi and e)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    const int s = detail::width_param(p, "basis_size");
-    const int n = detail::width_param(p, "width", 3);
+    const int s = p.width("basis_size");
+    const int n = p.width("width", 3);
     if (!p.has("initial_condition"))
       return std::make_unique<AdaptiveWeights>(p.scalar("gamma"), p.scalar("leakage"), s, n);
     return std::make_unique<AdaptiveWeights>(p.scalar("gamma"), p.scalar("leakage"),

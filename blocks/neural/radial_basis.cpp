@@ -19,10 +19,9 @@ int centre_count(int dimension, Eigen::Index grid_size) {
   std::int64_t count = 1;
   for (int a = 0; a < dimension; ++a) {
     count *= grid_size;
-    if (count + 1 > detail::kMaxWidth)
+    if (count + 1 > kMaxPortWidth)
       throw DiagramError("too many centres: " + std::to_string(grid_size) + "^" +
-                         std::to_string(dimension) + " exceeds " +
-                         std::to_string(detail::kMaxWidth));
+                         std::to_string(dimension) + " exceeds " + std::to_string(kMaxPortWidth));
   }
   return static_cast<int>(count);
 }
@@ -81,7 +80,7 @@ FLOTILLA_REGISTER_BLOCK(radial_basis, {
                "[1, g_1, ..., g_G], centres with the first coordinate varying slowest "
                "(direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    const int dimension = detail::width_param(p, "dimension", 3);
+    const int dimension = p.width("dimension", 3);
     Eigen::VectorXd grid = Eigen::Vector3d(-1.0, 0.0, 1.0);
     if (p.has("grid")) grid = p.vector("grid");
     return std::make_unique<RadialBasis>(dimension, grid, p.scalar("width", 1.0),

@@ -58,6 +58,40 @@ std::int64_t Params::integer(const std::string& key, std::int64_t fallback) cons
   return has(key) ? integer(key) : fallback;
 }
 
+void Params::check_not_too_large(const Json& value, const std::string& path) const {
+  if (value.is_number() && value.get<double>() > static_cast<double>(kMaxPortWidth))
+    throw DiagramError(where_ + "/" + path + ": " + value.dump() + " is too large (at most " +
+                       std::to_string(kMaxPortWidth) + ")");
+}
+
+int Params::width(const std::string& key) const {
+  check_not_too_large(require(key, "an integer"), key);
+  const std::int64_t w = integer(key);
+  if (w < 1) throw error(key, "expected a width >= 1, got " + raw(key).dump());
+  return static_cast<int>(w);
+}
+
+int Params::width(const std::string& key, int fallback) const {
+  return has(key) ? width(key) : fallback;
+}
+
+std::vector<int> Params::widths(const std::string& key) const {
+  const Json& v = raw(key);
+  const Json items = v.is_array() ? v : Json::array({v});
+  if (items.empty()) throw error(key, "expected a non-empty array of integers, got " + v.dump());
+  std::vector<int> out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const std::string path = v.is_array() ? key + "/" + std::to_string(i) : key;
+    const Json& x = items[i];
+    check_not_too_large(x, path);
+    const double d = x.is_number() ? x.get<double>() : 0.5;
+    if (std::floor(d) != d || d < 1)
+      throw DiagramError(where_ + "/" + path + ": expected an integer >= 1, got " + x.dump());
+    out.push_back(static_cast<int>(d));
+  }
+  return out;
+}
+
 bool Params::boolean(const std::string& key, bool fallback) const {
   if (!has(key)) return fallback;
   const Json& v = values_.at(key);

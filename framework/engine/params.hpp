@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/sample_time.hpp"
@@ -17,6 +18,10 @@
 namespace flotilla {
 
 using Json = nlohmann::ordered_json;
+
+// The largest size a parameter may give: a port width, a number of inputs or of basis
+// functions. It keeps a diagram from asking for more memory than a run could use.
+inline constexpr int kMaxPortWidth = 10'000'000;
 
 class Params {
  public:
@@ -32,6 +37,14 @@ class Params {
   bool boolean(const std::string& key, bool fallback) const;
   std::string string(const std::string& key) const;
   std::string string(const std::string& key, const std::string& fallback) const;
+
+  // A size (a port width, a number of basis functions, ...): an integer from 1 to
+  // kMaxPortWidth. Refuses a larger number with "<where>/<key>: <value> is too large (at
+  // most 10000000)" and one below 1 with "expected a width >= 1".
+  int width(const std::string& key) const;
+  int width(const std::string& key, int fallback) const;
+  // A non-empty array of such sizes (a single integer is a list of one).
+  std::vector<int> widths(const std::string& key) const;
 
   // A vector: a JSON array of numbers, or a number (a vector of length 1).
   Eigen::VectorXd vector(const std::string& key) const;
@@ -54,6 +67,7 @@ class Params {
 
  private:
   const Json& require(const std::string& key, const char* expected) const;
+  void check_not_too_large(const Json& value, const std::string& path) const;
   double number_at(const Json& value, const std::string& path, const char* expected) const;
 
   Json values_;

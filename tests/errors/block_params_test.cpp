@@ -13,6 +13,18 @@ TEST(ErrorsBlocks, ASizeThatWouldExhaustMemoryIsRefusedBeforeAllocating) {
   EXPECT_TRUE(Mentions(load_error(path), {path, "201000000 signal values", "at most 134217728"}));
 }
 
+TEST(ErrorsBlocks, AWidthAboveTheLimitIsRefusedNamingIt) {
+  const auto path = bad("blocks/width_too_large.json");
+  EXPECT_TRUE(Mentions(load_error(path), {path, "/blocks/0/params/width: ",
+                                          "20000000 is too large (at most 10000000)"}));
+}
+
+TEST(ErrorsBlocks, ASizeNotCalledWidthIsLimitedToo) {
+  const auto path = bad("blocks/basis_size_too_large.json");
+  EXPECT_TRUE(Mentions(load_error(path), {path, "/blocks/0/params/basis_size: ",
+                                          "20000000 is too large (at most 10000000)"}));
+}
+
 TEST(ErrorsBlocks, UnknownTypeListsTheKnownTypes) {
   const auto path = bad("blocks/unknown_type.json");
   EXPECT_TRUE(
