@@ -9,10 +9,6 @@
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kAlpha = 0;
-constexpr int kNuR = 0;
-constexpr int kNuRDot = 1;
-
 double checked_inverse(double gamma) {
   control::detail::require_positive("gamma", gamma);
   return 1.0 / gamma;

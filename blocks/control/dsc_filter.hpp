@@ -13,6 +13,9 @@ namespace flotilla::blocks {
 // that the kinetic law (17) uses.
 class DscFilter final : public Block {
  public:
+  static constexpr int kAlpha = 0;             // input
+  static constexpr int kNuR = 0, kNuRDot = 1;  // outputs
+
   // gamma: the filter time constant gamma_i1 > 0.
   explicit DscFilter(double gamma, int width = 3);
   void output(const Context& ctx, int port) const override;

@@ -7,15 +7,6 @@
 
 namespace flotilla::blocks {
 
-namespace {
-constexpr int kNu = 0;
-constexpr int kNuR = 1;
-constexpr int kNuRDot = 2;
-constexpr int kEstimate = 3;
-constexpr int kTau = 0;
-constexpr int kZ2 = 1;
-}  // namespace
-
 KineticLaw::KineticLaw(const Eigen::Vector3d& k2, const Eigen::Matrix3d& M) : k2_(k2), M_(M) {
   control::detail::require_positive_entries("k2", k2_);
   control::detail::require_finite("M", M_);

@@ -16,6 +16,9 @@ namespace flotilla::blocks {
 // feedthrough on nu and nu_r only).
 class KineticLaw final : public Block {
  public:
+  static constexpr int kNu = 0, kNuR = 1, kNuRDot = 2, kEstimate = 3;  // inputs
+  static constexpr int kTau = 0, kZ2 = 1;                              // outputs
+
   // k2: the diagonal of k_i2 (> 0); M: the vessel's inertia matrix (known to the controller).
   KineticLaw(const Eigen::Vector3d& k2, const Eigen::Matrix3d& M);
   void output(const Context& ctx, int port) const override;

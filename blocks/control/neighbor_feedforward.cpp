@@ -8,12 +8,6 @@
 
 namespace flotilla::blocks {
 
-namespace {
-constexpr int kEta = 0;
-constexpr int kNeighborEtas = 1;
-constexpr int kNeighborNus = 2;
-}  // namespace
-
 NeighborFeedforward::NeighborFeedforward(Eigen::VectorXd a, double a0) : a_(std::move(a)), a0_(a0) {
   control::detail::check_weights(a_, a0_);
   const int m = static_cast<int>(a_.size());
@@ -36,7 +30,7 @@ void NeighborFeedforward::outputs(const Context& ctx) const {
     for (Eigen::Index j = 0; j < a_.size(); ++j)
       sum.noalias() += a_[j] * (models::rotation(etas[3 * j + 2]) * nus.segment<3>(3 * j));
   }
-  ctx.output(0).noalias() = models::rotation(ctx.input(kEta)[2]).transpose() * sum;
+  ctx.output(kV).noalias() = models::rotation(ctx.input(kEta)[2]).transpose() * sum;
 }
 
 // clang-format off

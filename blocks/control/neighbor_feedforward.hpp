@@ -16,12 +16,18 @@ namespace flotilla::blocks {
 // Output "v" (3, direct feedthrough).
 class NeighborFeedforward final : public Block {
  public:
+  // Inputs (eta0_dot follows the neighbour inputs, which are absent when m = 0: its index
+  // is eta0_dot_input()); output "v".
+  static constexpr int kEta = 0, kNeighborEtas = 1, kNeighborNus = 2;
+  static constexpr int kV = 0;
+
   // a: the m neighbour weights a_ij (may be empty); a0: a_i0.
   // Needs a_ij >= 0, a_i0 >= 0 and sum(a) + a0 > 0.
   NeighborFeedforward(Eigen::VectorXd a, double a0);
   void outputs(const Context& ctx) const override;
 
   int neighbor_count() const { return static_cast<int>(a_.size()); }
+  int eta0_dot_input() const { return eta0_dot_input_; }
 
  private:
   Eigen::VectorXd a_;

@@ -9,12 +9,6 @@
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kEstimate = 0;
-constexpr int kTau = 1;
-constexpr int kNu = 2;
-constexpr int kNuHat = 0;
-constexpr int kNuTilde = 1;
-
 Eigen::Matrix3d checked_inverse(const Eigen::Matrix3d& M) {
   control::detail::require_finite("M", M);
   Eigen::FullPivLU<Eigen::Matrix3d> lu(M);

@@ -15,6 +15,9 @@ namespace flotilla::blocks {
 // the state, no feedthrough) and "nu_tilde" (3; nu_hat - nu, direct feedthrough on nu only).
 class StatePredictor final : public Block {
  public:
+  static constexpr int kEstimate = 0, kTau = 1, kNu = 2;  // inputs
+  static constexpr int kNuHat = 0, kNuTilde = 1;          // outputs
+
   // M: the inertia matrix (invertible); h, k2: the diagonals of h_i1 and k_i2 (> 0).
   StatePredictor(const Eigen::Matrix3d& M, const Eigen::Vector3d& h, const Eigen::Vector3d& k2);
   void output(const Context& ctx, int port) const override;

@@ -9,11 +9,6 @@
 
 namespace flotilla::blocks {
 
-namespace {
-constexpr int kEta = 0;
-constexpr int kNeighbors = 1;
-}  // namespace
-
 SurfaceError::SurfaceError(Eigen::VectorXd a, double a0, const Eigen::Vector3d& offset,
                            const Eigen::MatrixXd& neighbor_offsets)
     : a_(std::move(a)), a0_(a0), offset_(offset) {
@@ -42,7 +37,7 @@ void SurfaceError::outputs(const Context& ctx) const {
     for (Eigen::Index j = 0; j < a_.size(); ++j)
       sum += a_[j] * (eta - offset_ - neighbors.segment<3>(3 * j) + neighbor_offsets_.col(j));
   }
-  ctx.output(0).noalias() = models::rotation(eta[2]).transpose() * sum;  // R_i^T {...}, (6)
+  ctx.output(kZ1).noalias() = models::rotation(eta[2]).transpose() * sum;  // R_i^T {...}, (6)
 }
 
 // clang-format off

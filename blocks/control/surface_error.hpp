@@ -14,6 +14,11 @@ namespace flotilla::blocks {
 // absent when m = 0) and "eta0" (3, the leader's pose). Output "z1" (3, direct feedthrough).
 class SurfaceError final : public Block {
  public:
+  // Inputs (eta0 follows neighbors, which is absent when m = 0: its index is
+  // eta0_input()); output "z1".
+  static constexpr int kEta = 0, kNeighbors = 1;
+  static constexpr int kZ1 = 0;
+
   // a: the m neighbour weights a_ij (may be empty); a0: a_i0; offset: P_i;
   // neighbor_offsets: m x 3, row j = P_j. Needs a_ij >= 0, a_i0 >= 0 and sum(a) + a0 > 0.
   SurfaceError(Eigen::VectorXd a, double a0, const Eigen::Vector3d& offset,
@@ -21,6 +26,7 @@ class SurfaceError final : public Block {
   void outputs(const Context& ctx) const override;
 
   int neighbor_count() const { return static_cast<int>(a_.size()); }
+  int eta0_input() const { return eta0_input_; }
 
  private:
   Eigen::VectorXd a_;

@@ -8,12 +8,6 @@
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kZ1 = 0;
-constexpr int kNu = 1;
-constexpr int kOmegaHat = 0;
-constexpr int kZHat = 1;
-constexpr int kZTilde = 2;
-
 // The checks run before any member is initialised from the values.
 double checked_a_d(double a_d, const Eigen::Vector3d& h2, const Eigen::Vector3d& k1,
                    double gamma_omega, double leakage) {

@@ -19,6 +19,9 @@ namespace flotilla::blocks {
 // no feedthrough) and "z_tilde" (3; z_hat - z1, direct feedthrough on z1 only).
 class ZPredictor final : public Block {
  public:
+  static constexpr int kZ1 = 0, kNu = 1;                       // inputs
+  static constexpr int kOmegaHat = 0, kZHat = 1, kZTilde = 2;  // outputs
+
   // a_d: a_id > 0; h2, k1: the diagonals of h_i2 and k_i1 (> 0); gamma_omega: Gamma_omega
   // > 0; leakage: k_omega >= 0.
   ZPredictor(double a_d, const Eigen::Vector3d& h2, const Eigen::Vector3d& k1, double gamma_omega,

@@ -17,9 +17,9 @@ Quadrature::Quadrature(int width) {
 
 void Quadrature::outputs(const Context& ctx) const {
   const double x = ctx.state()[0];
-  ctx.output(0)[0] = x;
+  ctx.output(kIntegral)[0] = x;
   // x never decreases from 0; clamp an integration error's tiny negative excursion.
-  ctx.output(1)[0] = std::sqrt(std::max(x, 0.0));
+  ctx.output(kNorm)[0] = std::sqrt(std::max(x, 0.0));
 }
 
 void Quadrature::derivatives(const Context& ctx, VectorMap xdot) const {

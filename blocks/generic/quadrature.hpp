@@ -8,6 +8,8 @@ namespace flotilla::blocks {
 // Outputs: "integral" = x and "norm" = sqrt(x), both without feedthrough.
 class Quadrature final : public Block {
  public:
+  static constexpr int kIntegral = 0, kNorm = 1;  // outputs
+
   explicit Quadrature(int width);
   void outputs(const Context& ctx) const override;
   void derivatives(const Context& ctx, VectorMap xdot) const override;

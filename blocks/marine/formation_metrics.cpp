@@ -7,11 +7,6 @@
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kEta = 0;
-constexpr int kEta0 = 1;
-constexpr int kFormationError = 0;
-constexpr int kCentroidError = 1;
-
 Eigen::Matrix3Xd checked_offsets(const Eigen::MatrixXd& offsets) {
   if (offsets.rows() < 1 || offsets.cols() != 3)
     throw DiagramError("offsets must be an N x 3 matrix (row i = P_i, N >= 1), got " +

@@ -15,6 +15,9 @@ namespace flotilla::blocks {
 // eta and eta0). e_F costs O(N^2) (every pair), without allocating; it is meant for logging.
 class FormationMetrics final : public Block {
  public:
+  static constexpr int kEta = 0, kEta0 = 1;                      // inputs
+  static constexpr int kFormationError = 0, kCentroidError = 1;  // outputs
+
   // offsets: N x 3, row i the formation offset P_i of vessel i (N >= 1).
   explicit FormationMetrics(const Eigen::MatrixXd& offsets);
   void output(const Context& ctx, int port) const override;

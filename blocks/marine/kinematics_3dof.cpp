@@ -14,12 +14,12 @@ Kinematics3Dof::Kinematics3Dof(const Eigen::Vector3d& initial_condition)
 }
 
 void Kinematics3Dof::outputs(const Context& ctx) const {
-  ctx.output(0) = ctx.state();
+  ctx.output(kEta) = ctx.state();
 }
 
 void Kinematics3Dof::derivatives(const Context& ctx, VectorMap xdot) const {
   // (1): eta_dot = R(psi) nu.
-  const Eigen::Vector3d nu = ctx.input(0);
+  const Eigen::Vector3d nu = ctx.input(kNu);
   const Eigen::Matrix3d R = models::rotation(ctx.state()[2]);
   Eigen::Vector3d eta_dot;
   eta_dot.noalias() = R * nu;

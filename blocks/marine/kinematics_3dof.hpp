@@ -11,6 +11,9 @@ namespace flotilla::blocks {
 // Input "nu" (3); output "eta" (3, the state, no feedthrough); eta(0) = initial_condition.
 class Kinematics3Dof final : public Block {
  public:
+  static constexpr int kNu = 0;   // input
+  static constexpr int kEta = 0;  // output
+
   explicit Kinematics3Dof(const Eigen::Vector3d& initial_condition = Eigen::Vector3d::Zero());
   void outputs(const Context& ctx) const override;
   void derivatives(const Context& ctx, VectorMap xdot) const override;

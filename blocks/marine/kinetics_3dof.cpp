@@ -7,14 +7,6 @@
 
 namespace flotilla::blocks {
 
-namespace {
-constexpr int kTau = 0;
-constexpr int kTauW = 1;
-constexpr int kEta = 2;
-constexpr int kNu = 0;
-constexpr int kF = 1;
-}  // namespace
-
 Kinetics3Dof::Kinetics3Dof(models::VesselModel model, const Eigen::Vector3d& initial_condition)
     : model_(std::move(model)),
       initial_condition_(detail::finite_3vector(initial_condition, "initial_condition")) {

@@ -18,6 +18,9 @@ namespace flotilla::blocks {
 // may read f without an algebraic loop through tau.
 class Kinetics3Dof final : public Block {
  public:
+  static constexpr int kTau = 0, kTauW = 1, kEta = 2;  // inputs
+  static constexpr int kNu = 0, kF = 1;                // outputs
+
   explicit Kinetics3Dof(models::VesselModel model,
                         const Eigen::Vector3d& initial_condition = Eigen::Vector3d::Zero());
   void output(const Context& ctx, int port) const override;

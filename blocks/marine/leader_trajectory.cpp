@@ -21,11 +21,11 @@ void LeaderTrajectory::outputs(const Context& ctx) const {
   const double phase = rate_ * ctx.time();
   const double s = std::sin(phase);
   const double c = std::cos(phase);
-  VectorMap eta0 = ctx.output(0);
+  VectorMap eta0 = ctx.output(kEta0);
   eta0[0] = radius_ * s;
   eta0[1] = radius_ - radius_ * c;
   eta0[2] = phase;
-  VectorMap eta0_dot = ctx.output(1);
+  VectorMap eta0_dot = ctx.output(kEta0Dot);
   eta0_dot[0] = radius_ * rate_ * c;
   eta0_dot[1] = radius_ * rate_ * s;
   eta0_dot[2] = rate_;

@@ -10,6 +10,8 @@ namespace flotilla::blocks {
 // No inputs; outputs "eta0" (3) and "eta0_dot" (3).
 class LeaderTrajectory final : public Block {
  public:
+  static constexpr int kEta0 = 0, kEta0Dot = 1;  // outputs
+
   // radius >= 0, rate finite (negative: clockwise).
   explicit LeaderTrajectory(double radius = 4.0, double rate = 0.1);
   void outputs(const Context& ctx) const override;

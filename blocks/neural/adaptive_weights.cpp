@@ -12,11 +12,6 @@
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kPhi = 0;
-constexpr int kE = 1;
-constexpr int kEstimate = 0;
-constexpr int kRateNorm = 1;
-
 using ConstMatrixMap = Eigen::Map<const Eigen::MatrixXd>;
 using MatrixMap = Eigen::Map<Eigen::MatrixXd>;
 

@@ -19,6 +19,9 @@ namespace flotilla::blocks {
 // the Frobenius norm of the derivative, direct feedthrough on phi and e).
 class AdaptiveWeights final : public Block {
  public:
+  static constexpr int kPhi = 0, kE = 1;              // inputs
+  static constexpr int kEstimate = 0, kRateNorm = 1;  // outputs
+
   // gamma: Gamma > 0; leakage: k_W >= 0; initial_condition: W_hat(0), s x n, whose shape
   // sets s (basis size) and n (width).
   AdaptiveWeights(double gamma, double leakage, Eigen::MatrixXd initial_condition);

@@ -10,8 +10,6 @@
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kX = 0;
-
 // g^d, the number of centres, checked against the largest port width.
 int centre_count(int dimension, Eigen::Index grid_size) {
   if (dimension < 1) throw DiagramError("dimension must be >= 1, got " + std::to_string(dimension));
@@ -54,7 +52,7 @@ RadialBasis::RadialBasis(int dimension, const Eigen::VectorXd& grid, double widt
 
 void RadialBasis::outputs(const Context& ctx) const {
   const ConstVectorMap x = ctx.input(kX);
-  VectorMap phi = ctx.output(0);
+  VectorMap phi = ctx.output(kPhi);
   if (first_ == 1) phi[0] = 1.0;  // the bias
   // g_k = exp(-||x - c_k||^2 / w^2): the squared distances axis by axis over all centres
   // at once (contiguous, vectorised), summed in the order of ||.||^2, then the exponentials.

@@ -18,11 +18,14 @@ namespace flotilla::blocks {
 // feedthrough).
 class RadialBasis final : public Block {
  public:
+  static constexpr int kX = 0;    // input
+  static constexpr int kPhi = 0;  // output
+
   // grid: the centre coordinates on each axis (non-empty); width: w > 0.
   RadialBasis(int dimension, const Eigen::VectorXd& grid, double width, bool bias);
   void outputs(const Context& ctx) const override;
 
-  int basis_size() const { return output_ports()[0].width; }
+  int basis_size() const { return output_ports()[kPhi].width; }
   // c_k, column k, k = 0 .. G - 1.
   const Eigen::MatrixXd& centres() const { return centres_; }
 
