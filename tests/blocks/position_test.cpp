@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "blocks/control/position_virtual_law.hpp"
+#include "blocks/control/virtual_law.hpp"
 #include "blocks/control/z_predictor.hpp"
 #include "blocks/generic/constant.hpp"
 #include "blocks/generic/integrator.hpp"
