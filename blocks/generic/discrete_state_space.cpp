@@ -57,14 +57,11 @@ FLOTILLA_REGISTER_BLOCK(discrete_state_space, {
   .outputs = {{"y", "p, rows of C",
                "C xd + D u, held between hits (feedthrough only if D != 0)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    Eigen::MatrixXd A = p.matrix("A");
-    const int n = static_cast<int>(A.rows());
-    Eigen::MatrixXd B = p.matrix("B"), C = p.matrix("C"), D = p.matrix("D");
+    detail::StateSpaceParams m = detail::state_space_params(p);
     const SampleTime st = p.sample_time("sample_time");
-    Eigen::VectorXd x0 = p.has("initial_condition") ? p.vector("initial_condition", n)
-                                                    : Eigen::VectorXd::Zero(n);
-    return std::make_unique<DiscreteStateSpace>(std::move(A), std::move(B), std::move(C),
-                                                std::move(D), st, std::move(x0));
+    return std::make_unique<DiscreteStateSpace>(std::move(m.A), std::move(m.B), std::move(m.C),
+                                                std::move(m.D), st,
+                                                std::move(m.initial_condition));
   },
 })
 // clang-format on

@@ -32,6 +32,18 @@ void check_state_space(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const
                        " entries (the rows of A), got " + std::to_string(initial_condition.size()));
 }
 
+StateSpaceParams state_space_params(const Params& p) {
+  StateSpaceParams m;
+  m.A = p.matrix("A");
+  const int n = static_cast<int>(m.A.rows());
+  m.B = p.matrix("B");
+  m.C = p.matrix("C");
+  m.D = p.matrix("D");
+  m.initial_condition =
+      p.has("initial_condition") ? p.vector("initial_condition", n) : Eigen::VectorXd::Zero(n);
+  return m;
+}
+
 }  // namespace detail
 
 StateSpace::StateSpace(Eigen::MatrixXd A, Eigen::MatrixXd B, Eigen::MatrixXd C, Eigen::MatrixXd D)
@@ -79,13 +91,9 @@ FLOTILLA_REGISTER_BLOCK(state_space, {
   .inputs = {{"u", "m, columns of B", "input"}},
   .outputs = {{"y", "p, rows of C", "C x + D u (direct feedthrough only when D is nonzero)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    Eigen::MatrixXd A = p.matrix("A");
-    const int n = static_cast<int>(A.rows());
-    Eigen::MatrixXd B = p.matrix("B"), C = p.matrix("C"), D = p.matrix("D");
-    Eigen::VectorXd x0 = p.has("initial_condition") ? p.vector("initial_condition", n)
-                                                    : Eigen::VectorXd::Zero(n);
-    return std::make_unique<StateSpace>(std::move(A), std::move(B), std::move(C),
-                                        std::move(D), std::move(x0));
+    detail::StateSpaceParams m = detail::state_space_params(p);
+    return std::make_unique<StateSpace>(std::move(m.A), std::move(m.B), std::move(m.C),
+                                        std::move(m.D), std::move(m.initial_condition));
   },
 })
 // clang-format on

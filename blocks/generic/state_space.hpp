@@ -2,6 +2,7 @@
 #include <Eigen/Core>
 
 #include "framework/engine/block.hpp"
+#include "framework/engine/params.hpp"
 
 namespace flotilla::blocks {
 
@@ -28,6 +29,15 @@ namespace detail {
 // DiagramError saying which matrix has which shape and what was expected.
 void check_state_space(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
                        const Eigen::MatrixXd& D, const Eigen::VectorXd& initial_condition);
+
+// The parameters of a state-space block (StateSpace, DiscreteStateSpace) as a diagram gives
+// them: the matrices "A", "B", "C", "D" and "initial_condition" (n = rows of A entries, a
+// number standing for n equal ones; zeros when absent). The block checks their shapes.
+struct StateSpaceParams {
+  Eigen::MatrixXd A, B, C, D;
+  Eigen::VectorXd initial_condition;
+};
+StateSpaceParams state_space_params(const Params& p);
 
 }  // namespace detail
 
