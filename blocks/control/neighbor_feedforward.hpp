@@ -26,7 +26,6 @@ class NeighborFeedforward final : public Block {
   NeighborFeedforward(Eigen::VectorXd a, double a0);
   void outputs(const Context& ctx) const override;
 
-  int neighbor_count() const { return static_cast<int>(a_.size()); }
   int eta0_dot_input() const { return eta0_dot_input_; }
 
  private:

@@ -18,8 +18,6 @@ class GaussMarkov final : public Block {
   void derivatives(const Context& ctx, VectorMap xdot) const override;
   void initial_conditions(const Context& ctx, VectorMap x0, VectorMap xd0) const override;
 
-  double time_constant() const { return 1.0 / inverse_time_constant_; }
-
  private:
   double inverse_time_constant_;
   Eigen::VectorXd initial_condition_;

@@ -27,9 +27,6 @@ class Kinetics3Dof final : public Block {
   void derivatives(const Context& ctx, VectorMap xdot) const override;
   void initial_conditions(const Context& ctx, VectorMap x0, VectorMap xd0) const override;
 
-  const models::VesselModel& model() const { return model_; }
-  const Eigen::Matrix3d& mass_inverse() const { return mass_inverse_; }
-
  private:
   models::VesselModel model_;
   Eigen::Matrix3d mass_inverse_;

@@ -36,16 +36,15 @@ RadialBasis::RadialBasis(int dimension, const Eigen::VectorXd& grid, double widt
   const int count = centre_count(dimension, grid.size());
   if (!grid.allFinite()) throw DiagramError("grid must have finite values");
   const auto g = static_cast<int>(grid.size());
-  centres_.resize(dimension, count);
+  centres_by_axis_.resize(count, dimension);
   // Centre k: its coordinates are the base-g digits of k, the first axis the most significant.
   for (int k = 0; k < count; ++k) {
     int rest = k;
     for (int a = dimension - 1; a >= 0; --a) {
-      centres_(a, k) = grid[rest % g];
+      centres_by_axis_(k, a) = grid[rest % g];
       rest /= g;
     }
   }
-  centres_by_axis_ = centres_.transpose();
   declare_input("x", dimension);
   declare_output("phi", first_ + count, true);
 }

@@ -26,12 +26,9 @@ class RadialBasis final : public Block {
   void outputs(const Context& ctx) const override;
 
   int basis_size() const { return output_ports()[kPhi].width; }
-  // c_k, column k, k = 0 .. G - 1.
-  const Eigen::MatrixXd& centres() const { return centres_; }
 
  private:
-  Eigen::MatrixXd centres_;          // d x G
-  Eigen::MatrixXd centres_by_axis_;  // G x d: each axis' coordinates contiguous
+  Eigen::MatrixXd centres_by_axis_;  // G x d, row k = c_k: each axis' coordinates contiguous
   double inverse_width_squared_;
   int first_;  // the index in phi of g_1: 1 with the bias, else 0
 };
