@@ -1,52 +1,194 @@
-// The generic blocks' registry entries: every type is registered with the
-// documentation that `flotilla blocks` prints.
+// The registry's documentation against the blocks it makes, for every registered type:
+// each is documented (what `flotilla blocks` prints), its documented ports are the ports
+// the block built from typical parameters declares (names in order, and widths where the
+// documentation gives them), and its required parameters are required. The registry is
+// the one list of types: a type registered without typical parameters here fails.
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <fstream>
+#include <map>
+#include <optional>
 #include <set>
 #include <string>
+#include <vector>
 
 #include "framework/engine/registry.hpp"
+#include "tests/blocks/block_test_util.hpp"
+#include "tests/support/test_support.hpp"
 
 namespace flotilla {
 namespace {
 
-TEST(GenericBlockCatalog, EveryTypeIsRegisteredAndDocumented) {
-  const std::set<std::string> categories = {"sources", "math", "continuous", "discrete"};
-  for (const char* name : {"Constant",
-                           "Step",
-                           "Sine",
-                           "Clock",
-                           "BandLimitedWhiteNoise",
-                           "Gain",
-                           "Sum",
-                           "Product",
-                           "Mux",
-                           "Demux",
-                           "Selector",
-                           "Saturation",
-                           "Integrator",
-                           "StateSpace",
-                           "FirstOrderFilter",
-                           "Quadrature",
-                           "ZeroOrderHold",
-                           "UnitDelay",
-                           "DiscreteStateSpace",
-                           "Norm"}) {
-    SCOPED_TRACE(name);
-    const BlockType* type = Registry::global().find(name);
-    ASSERT_NE(type, nullptr);
-    EXPECT_EQ(type->name, name);
+using testing::make_block;
+
+Json vessel_model() {
+  std::ifstream in(test::source_dir() + "/models/cybership2.json");
+  return Json::parse(in);
+}
+
+// Parameters with which each type builds with every documented port present (neighbour
+// inputs included: m = 1), and the sizes given where that lets the widths be compared.
+std::map<std::string, Json> typical_parameters() {
+  const Json M = {{25.8, 0.0, 0.0}, {0.0, 33.8, 1.0948}, {0.0, 1.0948, 2.76}};
+  return {
+      {"AdaptiveWeights", {{"gamma", 1e4}, {"leakage", 0.001}, {"basis_size", 28}, {"width", 3}}},
+      {"BandLimitedWhiteNoise", {{"sigma", {0.1, 0.2}}, {"sample_time", 0.1}}},
+      {"Clock", Json::object()},
+      {"Constant", {{"value", 0.5}, {"width", 2}}},
+      {"Demux", {{"widths", {3, 1}}}},
+      {"DiscreteStateSpace",
+       {{"A", {{0.5}}},
+        {"B", {{1.0, 0.0}}},
+        {"C", {{1.0}, {2.0}}},
+        {"D", {{0.0, 0.0}, {0.0, 0.0}}},
+        {"sample_time", 0.1}}},
+      {"DscFilter", {{"gamma", 0.02}}},
+      {"FirstOrderFilter", {{"time_constant", 0.5}, {"width", 2}}},
+      {"FormationMetrics", {{"offsets", {{0.0, 0.0, 0.0}, {-1.0, 0.0, 0.0}}}}},
+      {"Gain", {{"gain", 2.0}, {"width", 2}}},
+      {"GaussMarkov", {{"time_constant", 10.0}, {"width", 3}}},
+      {"Integrator", {{"width", 2}}},
+      {"KineticLaw", {{"k2", {119.0, 169.0, 13.8}}, {"M", M}}},
+      {"Kinematics3Dof", Json::object()},
+      {"Kinetics3Dof", {{"model", vessel_model()}}},
+      {"LeaderTrajectory", Json::object()},
+      {"Mux", {{"widths", {3, 1}}}},
+      {"NeighborFeedforward", {{"a", {1.0}}, {"a0", 1.0}}},
+      {"Norm", {{"width", 3}}},
+      {"PositionVirtualLaw", {{"k1", 2.0}, {"a_d", 1.0}}},
+      {"Product", {{"inputs", 3}, {"width", 2}}},
+      {"Quadrature", {{"width", 3}}},
+      {"RadialBasis", Json::object()},
+      {"Saturation", {{"lower", -1.0}, {"upper", 1.0}, {"width", 2}}},
+      {"Selector", {{"indices", {0, 2}}, {"width", 3}}},
+      {"Sine", {{"amplitude", {1.0, 2.0}}}},
+      {"StatePredictor", {{"M", M}, {"h", {516.0, 676.0, 55.2}}, {"k2", {119.0, 169.0, 13.8}}}},
+      {"StateSpace",
+       {{"A", {{0.0, 1.0}, {-1.0, -0.5}}},
+        {"B", {{0.0}, {1.0}}},
+        {"C", {{1.0, 0.0}}},
+        {"D", {{0.0}}}}},
+      {"Step", {{"step_time", 1.0}}},
+      {"Sum", {{"signs", "+-"}, {"width", 2}}},
+      {"SurfaceError",
+       {{"a", {1.0}},
+        {"a0", 1.0},
+        {"offset", {0.0, 0.0, 0.0}},
+        {"neighbor_offsets", {{-1.0, 0.0, 0.0}}}}},
+      {"UnitDelay", {{"sample_time", 0.1}, {"width", 2}}},
+      {"VirtualLaw", {{"k1", 2.0}, {"a_d", 1.0}}},
+      {"ZPredictor",
+       {{"a_d", 2.0}, {"h2", 1.0}, {"k1", 1.0}, {"gamma_omega", 1.0}, {"leakage", 0.0}}},
+      {"ZeroOrderHold", {{"sample_time", 0.1}, {"width", 2}}},
+  };
+}
+
+std::optional<int> as_integer(const std::string& text) {
+  if (text.empty() || text.size() > 9) return std::nullopt;
+  for (char c : text)
+    if (!std::isdigit(static_cast<unsigned char>(c))) return std::nullopt;
+  return std::stoi(text);
+}
+
+// The width a port's documentation gives, when it gives one: a number, or the name of an
+// integer parameter (its typical value, else its documented default).
+std::optional<int> documented_width(const BlockType& type, const PortDoc& port,
+                                    const Json& params) {
+  if (auto n = as_integer(port.width)) return n;
+  for (const ParamDoc& p : type.params) {
+    if (p.name != port.width) continue;
+    if (params.contains(p.name) && params[p.name].is_number_integer())
+      return params[p.name].get<int>();
+    return as_integer(p.default_value);
+  }
+  return std::nullopt;
+}
+
+// Compares documented ports with declared ones, in order. A documented name "u1, u2, ..."
+// stands for the consecutive ports u1, u2, ... (at least one).
+template <class Ports>
+void expect_ports_match(const BlockType& type, const std::vector<PortDoc>& docs, const Ports& ports,
+                        const Json& params, const char* kind) {
+  std::size_t k = 0;
+  for (const PortDoc& doc : docs) {
+    SCOPED_TRACE(std::string(kind) + " " + doc.name);
+    std::vector<std::size_t> matched;
+    if (doc.name.ends_with(", ...")) {
+      const std::string stem = doc.name.substr(0, doc.name.find_first_of("0123456789"));
+      for (int i = 1; k < ports.size() && ports[k].name == stem + std::to_string(i); ++i)
+        matched.push_back(k++);
+    } else if (k < ports.size() && ports[k].name == doc.name) {
+      matched.push_back(k++);
+    }
+    ASSERT_FALSE(matched.empty()) << "documented, but the block declares "
+                                  << (k < ports.size() ? "'" + ports[k].name + "'" : "no more")
+                                  << " here";
+    if (auto width = documented_width(type, doc, params)) {
+      for (std::size_t i : matched) EXPECT_EQ(ports[i].width, *width) << ports[i].name;
+    }
+  }
+  for (; k < ports.size(); ++k) ADD_FAILURE() << kind << " '" << ports[k].name << "' undocumented";
+}
+
+TEST(BlockCatalog, EveryTypeHasTypicalParametersHere) {
+  const auto typical = typical_parameters();
+  std::set<std::string> registered;
+  for (const BlockType* type : Registry::global().all()) {
+    registered.insert(type->name);
+    EXPECT_TRUE(typical.count(type->name)) << "add typical parameters for " << type->name;
+  }
+  for (const auto& [name, params] : typical)
+    EXPECT_TRUE(registered.count(name)) << name << " is not a registered type";
+}
+
+TEST(BlockCatalog, EveryTypeIsDocumented) {
+  const std::set<std::string> categories = {"sources", "math",   "continuous", "discrete",
+                                            "control", "marine", "neural"};
+  for (const BlockType* type : Registry::global().all()) {
+    SCOPED_TRACE(type->name);
     EXPECT_TRUE(categories.count(type->category)) << type->category;
     EXPECT_FALSE(type->summary.empty());
     EXPECT_TRUE(static_cast<bool>(type->make));
     EXPECT_FALSE(type->outputs.empty());
+    std::set<std::string> seen;
     for (const auto& p : type->params) {
       EXPECT_FALSE(p.name.empty());
+      EXPECT_TRUE(seen.insert(p.name).second) << p.name << " documented twice";
       EXPECT_FALSE(p.type.empty()) << p.name;
       EXPECT_FALSE(p.doc.empty()) << p.name;
     }
     for (const auto& port : type->inputs) EXPECT_FALSE(port.width.empty()) << port.name;
     for (const auto& port : type->outputs) EXPECT_FALSE(port.width.empty()) << port.name;
+  }
+}
+
+TEST(BlockCatalog, DocumentedPortsAreTheDeclaredOnes) {
+  const auto typical = typical_parameters();
+  for (const BlockType* type : Registry::global().all()) {
+    SCOPED_TRACE(type->name);
+    auto it = typical.find(type->name);
+    if (it == typical.end()) continue;  // reported by EveryTypeHasTypicalParametersHere
+    std::unique_ptr<Block> block;
+    ASSERT_NO_THROW(block = make_block(type->name, it->second));
+    expect_ports_match(*type, type->inputs, block->input_ports(), it->second, "input");
+    expect_ports_match(*type, type->outputs, block->output_ports(), it->second, "output");
+  }
+}
+
+TEST(BlockCatalog, DocumentedRequiredParametersAreRequired) {
+  const auto typical = typical_parameters();
+  for (const BlockType* type : Registry::global().all()) {
+    auto it = typical.find(type->name);
+    if (it == typical.end()) continue;
+    for (const ParamDoc& p : type->params) {
+      if (!p.default_value.empty()) continue;
+      SCOPED_TRACE(type->name + "." + p.name);
+      ASSERT_TRUE(it->second.contains(p.name)) << "required, so typical parameters give it";
+      Json without = it->second;
+      without.erase(p.name);
+      EXPECT_DIAGRAM_ERROR(make_block(type->name, without), "missing parameter '" + p.name + "'");
+    }
   }
 }
 

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <numbers>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -567,26 +566,6 @@ TEST(StatePredictor, Registry) {
   EXPECT_DIAGRAM_ERROR(make_block("StatePredictor", singular),
                        "test.json: /blocks/0/params: StatePredictor: M must be invertible");
   EXPECT_REJECTS_UNKNOWN_PARAMETER("StatePredictor", params);
-}
-
-TEST(ControlBlockCatalog, EveryTypeIsRegisteredAndDocumented) {
-  for (const char* name : {"SurfaceError", "NeighborFeedforward", "VirtualLaw", "DscFilter",
-                           "KineticLaw", "StatePredictor"}) {
-    SCOPED_TRACE(name);
-    const BlockType* type = Registry::global().find(name);
-    ASSERT_NE(type, nullptr);
-    EXPECT_EQ(type->category, "control");
-    EXPECT_FALSE(type->summary.empty());
-    EXPECT_FALSE(type->outputs.empty());
-    std::set<std::string> seen;
-    for (const auto& p : type->params) {
-      EXPECT_TRUE(seen.insert(p.name).second) << p.name;
-      EXPECT_FALSE(p.type.empty()) << p.name;
-      EXPECT_FALSE(p.doc.empty()) << p.name;
-    }
-    for (const auto& port : type->inputs) EXPECT_FALSE(port.width.empty()) << port.name;
-    for (const auto& port : type->outputs) EXPECT_FALSE(port.width.empty()) << port.name;
-  }
 }
 
 }  // namespace

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <fstream>
 #include <numbers>
-#include <set>
 
 #include "blocks/marine/formation_metrics.hpp"
 #include "blocks/marine/gauss_markov.hpp"
@@ -507,24 +506,6 @@ TEST(FormationMetrics, Registry) {
   EXPECT_DIAGRAM_ERROR(make_block("FormationMetrics", Json::object()),
                        "missing parameter 'offsets'");
   EXPECT_REJECTS_UNKNOWN_PARAMETER("FormationMetrics", params);
-}
-
-// ---- Catalog --------------------------------------------------------------------------------
-
-TEST(MarineBlockCatalog, EveryTypeIsRegisteredAndDocumented) {
-  for (const char* name :
-       {"Kinematics3Dof", "Kinetics3Dof", "GaussMarkov", "LeaderTrajectory", "FormationMetrics"}) {
-    SCOPED_TRACE(name);
-    const BlockType* type = Registry::global().find(name);
-    ASSERT_NE(type, nullptr);
-    EXPECT_EQ(type->category, "marine");
-    EXPECT_FALSE(type->summary.empty());
-    EXPECT_FALSE(type->outputs.empty());
-    for (const auto& p : type->params) {
-      EXPECT_FALSE(p.type.empty()) << p.name;
-      EXPECT_FALSE(p.doc.empty()) << p.name;
-    }
-  }
 }
 
 }  // namespace

@@ -287,21 +287,5 @@ TEST(AdaptiveWeights, Registry) {
   EXPECT_REJECTS_UNKNOWN_PARAMETER("AdaptiveWeights", params);
 }
 
-TEST(NeuralBlockCatalog, EveryTypeIsRegisteredAndDocumented) {
-  for (const char* name : {"RadialBasis", "AdaptiveWeights"}) {
-    SCOPED_TRACE(name);
-    const BlockType* type = Registry::global().find(name);
-    ASSERT_NE(type, nullptr);
-    EXPECT_EQ(type->category, "neural");
-    EXPECT_FALSE(type->summary.empty());
-    for (const auto& p : type->params) {
-      EXPECT_FALSE(p.type.empty()) << p.name;
-      EXPECT_FALSE(p.doc.empty()) << p.name;
-    }
-    for (const auto& port : type->inputs) EXPECT_FALSE(port.width.empty()) << port.name;
-    for (const auto& port : type->outputs) EXPECT_FALSE(port.width.empty()) << port.name;
-  }
-}
-
 }  // namespace
 }  // namespace flotilla

@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <memory>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -312,35 +311,6 @@ TEST(PositionVirtualLaw, Registry) {
                        "PositionVirtualLaw: k1[1] must be a positive number, got -1");
   EXPECT_DIAGRAM_ERROR(make_block("PositionVirtualLaw", {{"k1", 2.0}}), "missing parameter 'a_d'");
   EXPECT_REJECTS_UNKNOWN_PARAMETER("PositionVirtualLaw", params);
-}
-
-TEST(PositionBlockCatalog, EveryTypeIsRegisteredAndDocumented) {
-  for (const char* name : {"ZPredictor", "PositionVirtualLaw"}) {
-    SCOPED_TRACE(name);
-    const BlockType* type = Registry::global().find(name);
-    ASSERT_NE(type, nullptr);
-    EXPECT_EQ(type->category, "control");
-    EXPECT_FALSE(type->summary.empty());
-    EXPECT_FALSE(type->outputs.empty());
-    std::set<std::string> seen;
-    for (const auto& p : type->params) {
-      EXPECT_TRUE(seen.insert(p.name).second) << p.name;
-      EXPECT_FALSE(p.type.empty()) << p.name;
-      EXPECT_FALSE(p.doc.empty()) << p.name;
-      EXPECT_TRUE(p.default_value.empty()) << p.name;  // every parameter is required
-    }
-    for (const auto& port : type->inputs) EXPECT_FALSE(port.width.empty()) << port.name;
-    for (const auto& port : type->outputs) EXPECT_FALSE(port.width.empty()) << port.name;
-  }
-  // The documented ports are the block's ports, in order.
-  auto zp = make_block("ZPredictor", z_predictor_params());
-  const BlockType* type = Registry::global().find("ZPredictor");
-  ASSERT_EQ(type->inputs.size(), zp->input_ports().size());
-  ASSERT_EQ(type->outputs.size(), zp->output_ports().size());
-  for (std::size_t k = 0; k < type->inputs.size(); ++k)
-    EXPECT_EQ(type->inputs[k].name, zp->input_ports()[k].name);
-  for (std::size_t k = 0; k < type->outputs.size(); ++k)
-    EXPECT_EQ(type->outputs[k].name, zp->output_ports()[k].name);
 }
 
 }  // namespace

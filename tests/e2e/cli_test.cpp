@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "framework/engine/registry.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla::test {
@@ -61,11 +62,8 @@ INSTANTIATE_TEST_SUITE_P(Repository, EveryDiagram, ::testing::ValuesIn(diagram_f
 TEST(Cli, BlocksListsEveryTypeWithPortsAndParameters) {
   const CommandResult r = run_flotilla("blocks");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  for (const char* type :
-       {"Constant", "Step", "Sine", "Clock", "Gain", "Sum", "Product", "Mux", "Demux", "Selector",
-        "Saturation", "Integrator", "StateSpace", "FirstOrderFilter", "ZeroOrderHold", "UnitDelay",
-        "BandLimitedWhiteNoise", "Quadrature", "DiscreteStateSpace"})
-    EXPECT_NE(("\n" + r.out).find(std::string("\n") + type + "  ["), std::string::npos) << type;
+  for (const BlockType* type : Registry::global().all())
+    EXPECT_NE(("\n" + r.out).find("\n" + type->name + "  ["), std::string::npos) << type->name;
   EXPECT_NE(r.out.find("param gain"), std::string::npos);
   EXPECT_NE(r.out.find("in   u"), std::string::npos);
 }
