@@ -26,6 +26,31 @@ void BlockHarness::set_input(int i, const Eigen::VectorXd& value) {
   for (std::size_t k = 0; k < slot.size(); ++k) slot[k] = value[static_cast<Eigen::Index>(k)];
 }
 
+void BlockHarness::set_input(const std::string& name, const Eigen::VectorXd& value) {
+  set_input(input_port(name), value);
+}
+
+namespace {
+template <class Ports>
+int port_index(const Ports& ports, const std::string& name, const char* kind) {
+  std::string names;
+  for (std::size_t i = 0; i < ports.size(); ++i) {
+    if (ports[i].name == name) return static_cast<int>(i);
+    names += (names.empty() ? "" : ", ") + ports[i].name;
+  }
+  throw std::invalid_argument("BlockHarness: no " + std::string(kind) + " port '" + name +
+                              "' (the block has: " + (names.empty() ? "none" : names) + ")");
+}
+}  // namespace
+
+int BlockHarness::input_port(const std::string& name) const {
+  return port_index(block_.input_ports(), name, "input");
+}
+
+int BlockHarness::output_port(const std::string& name) const {
+  return port_index(block_.output_ports(), name, "output");
+}
+
 void BlockHarness::set_state(const Eigen::VectorXd& x) {
   if (static_cast<std::size_t>(x.size()) != x_.size())
     throw std::invalid_argument("BlockHarness::set_state: size mismatch");
@@ -41,6 +66,10 @@ void BlockHarness::set_discrete_state(const Eigen::VectorXd& xd) {
 Eigen::VectorXd BlockHarness::output(int i) {
   block_.outputs(context_);
   return context_.output(i);
+}
+
+Eigen::VectorXd BlockHarness::output(const std::string& name) {
+  return output(output_port(name));
 }
 
 Eigen::VectorXd BlockHarness::derivatives() {
