@@ -1,12 +1,13 @@
 #pragma once
 // Helpers shared by the block tests: making a block through the registry, checking
-// a DiagramError's message, and reading port feedthrough.
+// a DiagramError's message, comparing vectors and reading port feedthrough.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/params.hpp"
@@ -28,6 +29,19 @@ bool has_feedthrough(const Port& port) {
     return port.direct_feedthrough();
   else
     return port.direct_feedthrough;
+}
+
+// Expects `actual` and `expected` of one size and equal entry by entry within `tol`.
+inline void expect_near(const Eigen::VectorXd& actual, const Eigen::VectorXd& expected,
+                        double tol) {
+  ASSERT_EQ(actual.size(), expected.size());
+  for (Eigen::Index k = 0; k < actual.size(); ++k)
+    EXPECT_NEAR(actual[k], expected[k], tol) << "entry " << k;
+}
+
+// The inputs output port `port` of `b` reads at the same instant.
+inline std::vector<int> feedthrough(const Block& b, int port) {
+  return b.output_ports()[static_cast<std::size_t>(port)].feedthrough_inputs;
 }
 
 // A vector of NaN: fed to the inputs of a block whose outputs must not read them.

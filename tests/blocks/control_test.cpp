@@ -1,7 +1,7 @@
-// The distributed control blocks of the paper's Section 3 (SCENARIO.md, section 5):
-// SurfaceError (6), NeighborFeedforward and VirtualLaw (11), DscFilter (12), KineticLaw
-// (13), (17) and StatePredictor (19). Expected values are computed here from the
-// equations, with the rotation written out by hand.
+// The distributed control blocks of the paper's Section 3 (SCENARIO.md, section 5) that
+// combine the neighbours' information: SurfaceError (6), NeighborFeedforward and
+// VirtualLaw (11) (DscFilter, KineticLaw and StatePredictor: kinetic_law_test.cpp). Expected values
+// are computed here from the equations, with the rotation written out by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,10 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "blocks/control/dsc_filter.hpp"
-#include "blocks/control/kinetic_law.hpp"
 #include "blocks/control/neighbor_feedforward.hpp"
-#include "blocks/control/state_predictor.hpp"
 #include "blocks/control/surface_error.hpp"
 #include "blocks/control/virtual_law.hpp"
 #include "framework/testing/block_harness.hpp"
@@ -24,6 +21,8 @@ namespace {
 
 using Eigen::Vector3d;
 using testing::BlockHarness;
+using testing::expect_near;
+using testing::feedthrough;
 using testing::make_block;
 using testing::nan_vector;
 
@@ -50,16 +49,6 @@ Eigen::MatrixXd rows(const std::vector<Vector3d>& parts) {
   return out;
 }
 
-void expect_near(const Eigen::VectorXd& actual, const Eigen::VectorXd& expected, double tol) {
-  ASSERT_EQ(actual.size(), expected.size());
-  for (Eigen::Index k = 0; k < actual.size(); ++k)
-    EXPECT_NEAR(actual[k], expected[k], tol) << "entry " << k;
-}
-
-std::vector<int> feedthrough(const Block& b, int port) {
-  return b.output_ports()[static_cast<std::size_t>(port)].feedthrough_inputs;
-}
-
 // The scenario's formation offsets P_1 .. P_5 (index 0 unused).
 std::vector<Vector3d> offsets() {
   const double pi = std::numbers::pi;
@@ -69,13 +58,6 @@ std::vector<Vector3d> offsets() {
           {-std::cos(2 * pi / 5), -std::sin(2 * pi / 5), 0.0},
           {std::cos(pi / 5), std::sin(pi / 5), 0.0},
           {std::cos(pi / 5), -std::sin(pi / 5), 0.0}};
-}
-
-// CyberShip II's inertia matrix (SCENARIO.md, section 1).
-Eigen::Matrix3d inertia() {
-  Eigen::Matrix3d M;
-  M << 25.8, 0.0, 0.0, 0.0, 33.8, 1.0948, 0.0, 1.0948, 2.76;
-  return M;
 }
 
 TEST(Rotation, MatchesTheKinematics) {
@@ -96,6 +78,7 @@ TEST(SurfaceError, VesselOneHasNeighbourTwoOnly) {
   EXPECT_EQ(block.input_ports()[1].name, "neighbors");
   EXPECT_EQ(block.input_ports()[1].width, 3);
   EXPECT_EQ(block.input_ports()[2].name, "eta0");
+  EXPECT_EQ(block.eta0_input(), 2);
   ASSERT_EQ(block.output_ports().size(), 1u);
   EXPECT_EQ(block.output_ports()[0].name, "z1");
   EXPECT_EQ(block.output_ports()[0].width, 3);
@@ -104,12 +87,12 @@ TEST(SurfaceError, VesselOneHasNeighbourTwoOnly) {
 
   const Vector3d eta1(-1.4, 0.6, 0.7), eta2(-0.1, 0.7, -0.4), eta0(0.3, -0.2, 0.15);
   BlockHarness h(block);
-  h.set_input(0, eta1);
-  h.set_input(1, eta2);
-  h.set_input(2, eta0);
+  h.set_input("eta", eta1);
+  h.set_input("neighbors", eta2);
+  h.set_input("eta0", eta0);
   // a_12 = 1, a_10 = 0: z_11 = R_1^T (eta_1 - P_1 - eta_2 + P_2)
   const Vector3d expected = rotate_back(0.7, eta1 - P[1] - eta2 + P[2]);
-  expect_near(h.output(0), expected, 1e-14);
+  expect_near(h.output("z1"), expected, 1e-14);
   EXPECT_GT(expected.cwiseAbs().minCoeff(), 0.05);  // a non-trivial case
 }
 
@@ -119,14 +102,15 @@ TEST(SurfaceError, VesselTwoHasTheLeaderOnly) {
   ASSERT_EQ(block.input_ports().size(), 2u);
   EXPECT_EQ(block.input_ports()[0].name, "eta");
   EXPECT_EQ(block.input_ports()[1].name, "eta0");
+  EXPECT_EQ(block.eta0_input(), 1);
   EXPECT_EQ(block.neighbor_count(), 0);
 
   const Vector3d eta2(0.2, 1.1, -0.35), eta0(-0.6, 0.4, 0.5);
   BlockHarness h(block);
-  h.set_input(0, eta2);
-  h.set_input(1, eta0);
+  h.set_input("eta", eta2);
+  h.set_input("eta0", eta0);
   const Vector3d expected = rotate_back(-0.35, eta2 - P[2] - eta0);
-  expect_near(h.output(0), expected, 1e-14);
+  expect_near(h.output("z1"), expected, 1e-14);
   EXPECT_GT(expected.cwiseAbs().minCoeff(), 0.05);
 }
 
@@ -140,12 +124,12 @@ TEST(SurfaceError, TwoNeighboursAndTheLeader) {
   const Vector3d eta(1.3, -0.9, 2.4), etaj(-0.7, 0.2, -1.1), etak(0.8, 1.5, 0.6),
       eta0(0.1, -0.3, 1.9);
   BlockHarness h(block);
-  h.set_input(0, eta);
-  h.set_input(1, stack({etaj, etak}));
-  h.set_input(2, eta0);
+  h.set_input("eta", eta);
+  h.set_input("neighbors", stack({etaj, etak}));
+  h.set_input("eta0", eta0);
   const Vector3d bracket =
       1.0 * (eta - Pi - etaj + Pj) + 0.5 * (eta - Pi - etak + Pk) + 2.0 * (eta - Pi - eta0);
-  expect_near(h.output(0), rotate_back(2.4, bracket), 1e-14);
+  expect_near(h.output("z1"), rotate_back(2.4, bracket), 1e-14);
 }
 
 TEST(SurfaceError, VanishesInFormation) {
@@ -166,10 +150,10 @@ TEST(SurfaceError, VanishesInFormation) {
     blocks::SurfaceError block(has ? Eigen::VectorXd::Ones(1) : Eigen::VectorXd(0), v.a0, P[v.i],
                                has ? rows({P[v.neighbour]}) : Eigen::MatrixXd(0, 3));
     BlockHarness h(block);
-    h.set_input(0, eta[v.i]);
-    if (has) h.set_input(1, eta[v.neighbour]);
-    h.set_input(has ? 2 : 1, eta0);
-    expect_near(h.output(0), Vector3d::Zero(), 1e-14);
+    h.set_input("eta", eta[v.i]);
+    if (has) h.set_input("neighbors", eta[v.neighbour]);
+    h.set_input("eta0", eta0);
+    expect_near(h.output("z1"), Vector3d::Zero(), 1e-14);
   }
 }
 
@@ -194,17 +178,17 @@ TEST(SurfaceError, Registry) {
                         {"neighbor_offsets", {{-0.3, 0.95, 0.0}}}};
   auto block = make_block("SurfaceError", vessel1);
   ASSERT_EQ(block->input_ports().size(), 3u);
-  EXPECT_EQ(block->input_index("eta"), 0);
-  EXPECT_EQ(block->input_index("neighbors"), 1);
+  EXPECT_EQ(block->input_index("eta"), blocks::SurfaceError::kEta);
+  EXPECT_EQ(block->input_index("neighbors"), blocks::SurfaceError::kNeighbors);
   EXPECT_EQ(block->input_index("eta0"), 2);
-  EXPECT_EQ(block->output_index("z1"), 0);
+  EXPECT_EQ(block->output_index("z1"), blocks::SurfaceError::kZ1);
   for (const auto& port : block->input_ports()) EXPECT_EQ(port.width, 3) << port.name;
   BlockHarness h(*block);
   const Vector3d eta(-1.5, 0.3, -0.6), eta2(-0.2, 1.1, 0.3);
-  h.set_input(0, eta);
-  h.set_input(1, eta2);
-  h.set_input(2, Vector3d(0.4, 0.5, 0.6));
-  expect_near(h.output(0),
+  h.set_input("eta", eta);
+  h.set_input("neighbors", eta2);
+  h.set_input("eta0", Vector3d(0.4, 0.5, 0.6));
+  expect_near(h.output("z1"),
               rotate_back(-0.6, eta - Vector3d(-1.0, 0.0, 0.0) - eta2 + Vector3d(-0.3, 0.95, 0.0)),
               1e-14);
 
@@ -255,18 +239,19 @@ TEST(NeighborFeedforward, VesselOneRotatesItsNeighboursVelocity) {
     EXPECT_EQ(block.input_ports()[k].name, names[k]);
     EXPECT_EQ(block.input_ports()[k].width, 3);
   }
+  EXPECT_EQ(block.eta0_dot_input(), 3);
   EXPECT_EQ(block.output_ports()[0].name, "v");
   EXPECT_TRUE(testing::has_feedthrough(block.output_ports()[0]));
 
   const double psi1 = 0.8, psi2 = -0.45;
   const Vector3d nu2(0.35, -0.12, 0.07);
   BlockHarness h(block);
-  h.set_input(0, Vector3d(-1.2, 0.4, psi1));
-  h.set_input(1, Vector3d(-0.3, 1.0, psi2));
-  h.set_input(2, nu2);
-  h.set_input(3, Vector3d(0.4, 0.1, 0.1));
+  h.set_input("eta", Vector3d(-1.2, 0.4, psi1));
+  h.set_input("neighbor_etas", Vector3d(-0.3, 1.0, psi2));
+  h.set_input("neighbor_nus", nu2);
+  h.set_input("eta0_dot", Vector3d(0.4, 0.1, 0.1));
   // v = R_1^T R_2 nu_2 (a_10 = 0)
-  expect_near(h.output(0), rotate_back(psi1, rotate(psi2, nu2)), 1e-15);
+  expect_near(h.output("v"), rotate_back(psi1, rotate(psi2, nu2)), 1e-15);
 }
 
 TEST(NeighborFeedforward, VesselTwoRotatesTheLeadersVelocity) {
@@ -274,11 +259,12 @@ TEST(NeighborFeedforward, VesselTwoRotatesTheLeadersVelocity) {
   ASSERT_EQ(block.input_ports().size(), 2u);
   EXPECT_EQ(block.input_ports()[0].name, "eta");
   EXPECT_EQ(block.input_ports()[1].name, "eta0_dot");
+  EXPECT_EQ(block.eta0_dot_input(), 1);
   const Vector3d eta0_dot(0.4 * std::cos(0.3), 0.4 * std::sin(0.3), 0.1);
   BlockHarness h(block);
-  h.set_input(0, Vector3d(0.2, 0.9, -0.6));
-  h.set_input(1, eta0_dot);
-  expect_near(h.output(0), rotate_back(-0.6, eta0_dot), 1e-15);
+  h.set_input("eta", Vector3d(0.2, 0.9, -0.6));
+  h.set_input("eta0_dot", eta0_dot);
+  expect_near(h.output("v"), rotate_back(-0.6, eta0_dot), 1e-15);
 }
 
 TEST(NeighborFeedforward, TwoNeighboursAndTheLeader) {
@@ -290,23 +276,23 @@ TEST(NeighborFeedforward, TwoNeighboursAndTheLeader) {
   const double psi = 1.9, psij = -0.7, psik = 0.35;
   const Vector3d nuj(0.3, -0.2, 0.05), nuk(-0.15, 0.4, -0.08), eta0_dot(0.2, -0.35, 0.1);
   BlockHarness h(block);
-  h.set_input(0, Vector3d(0.5, -0.5, psi));
-  h.set_input(1, stack({Vector3d(1.0, 2.0, psij), Vector3d(-1.0, 0.5, psik)}));
-  h.set_input(2, stack({nuj, nuk}));
-  h.set_input(3, eta0_dot);
+  h.set_input("eta", Vector3d(0.5, -0.5, psi));
+  h.set_input("neighbor_etas", stack({Vector3d(1.0, 2.0, psij), Vector3d(-1.0, 0.5, psik)}));
+  h.set_input("neighbor_nus", stack({nuj, nuk}));
+  h.set_input("eta0_dot", eta0_dot);
   const Vector3d expected = 0.5 * rotate_back(psi, rotate(psij, nuj)) +
                             2.0 * rotate_back(psi, rotate(psik, nuk)) +
                             1.5 * rotate_back(psi, eta0_dot);
-  expect_near(h.output(0), expected, 1e-15);
+  expect_near(h.output("v"), expected, 1e-15);
 }
 
 TEST(NeighborFeedforward, Registry) {
   auto block = make_block("NeighborFeedforward", {{"a", {1.0}}, {"a0", 0.0}});
-  EXPECT_EQ(block->input_index("eta"), 0);
-  EXPECT_EQ(block->input_index("neighbor_etas"), 1);
-  EXPECT_EQ(block->input_index("neighbor_nus"), 2);
+  EXPECT_EQ(block->input_index("eta"), blocks::NeighborFeedforward::kEta);
+  EXPECT_EQ(block->input_index("neighbor_etas"), blocks::NeighborFeedforward::kNeighborEtas);
+  EXPECT_EQ(block->input_index("neighbor_nus"), blocks::NeighborFeedforward::kNeighborNus);
   EXPECT_EQ(block->input_index("eta0_dot"), 3);
-  EXPECT_EQ(block->output_index("v"), 0);
+  EXPECT_EQ(block->output_index("v"), blocks::NeighborFeedforward::kV);
   EXPECT_EQ(block->output_ports()[0].width, 3);
   auto leader = make_block("NeighborFeedforward", {{"a", Json::array()}, {"a0", 1.0}});
   EXPECT_EQ(leader->input_ports().size(), 2u);
@@ -332,22 +318,22 @@ TEST(VirtualLaw, MatchesEquation11) {
   EXPECT_TRUE(testing::has_feedthrough(block.output_ports()[0]));
   const Vector3d z1(0.3, -0.45, 0.12), ff(0.25, 0.08, -0.1);
   BlockHarness h(block);
-  h.set_input(0, z1);
-  h.set_input(1, ff);
+  h.set_input("z1", z1);
+  h.set_input("feedforward", ff);
   const Vector3d expected((-2.0 * 0.3 + 0.25) / 2.0, (3.5 * 0.45 + 0.08) / 2.0,
                           (-0.75 * 0.12 - 0.1) / 2.0);
-  expect_near(h.output(0), expected, 1e-15);
+  expect_near(h.output("alpha"), expected, 1e-15);
 }
 
 TEST(VirtualLaw, Registry) {
   auto block = make_block("VirtualLaw", {{"k1", 2.0}, {"a_d", 1.0}});
-  EXPECT_EQ(block->input_index("z1"), 0);
-  EXPECT_EQ(block->input_index("feedforward"), 1);
-  EXPECT_EQ(block->output_index("alpha"), 0);
+  EXPECT_EQ(block->input_index("z1"), blocks::VirtualLaw::kZ1);
+  EXPECT_EQ(block->input_index("feedforward"), blocks::VirtualLaw::kFeedforward);
+  EXPECT_EQ(block->output_index("alpha"), blocks::VirtualLaw::kAlpha);
   BlockHarness h(*block);
-  h.set_input(0, Vector3d(0.1, -0.2, 0.3));
-  h.set_input(1, Vector3d(1.0, 2.0, -3.0));
-  expect_near(h.output(0), Vector3d(0.8, 2.4, -3.6), 1e-15);
+  h.set_input("z1", Vector3d(0.1, -0.2, 0.3));
+  h.set_input("feedforward", Vector3d(1.0, 2.0, -3.0));
+  expect_near(h.output("alpha"), Vector3d(0.8, 2.4, -3.6), 1e-15);
   EXPECT_DIAGRAM_ERROR(make_block("VirtualLaw", {{"k1", {2.0, 2.0}}, {"a_d", 1.0}}),
                        "test.json: /blocks/0/params/k1: expected 3 numbers, got 2");
   EXPECT_DIAGRAM_ERROR(make_block("VirtualLaw", {{"k1", 2.0}, {"a_d", 0.0}}),
@@ -356,216 +342,6 @@ TEST(VirtualLaw, Registry) {
   EXPECT_DIAGRAM_ERROR(make_block("VirtualLaw", {{"k1", {2.0, -1.0, 2.0}}, {"a_d", 1.0}}),
                        "VirtualLaw: k1[1] must be a positive number, got -1");
   EXPECT_REJECTS_UNKNOWN_PARAMETER("VirtualLaw", Json({{"k1", 2.0}, {"a_d", 1.0}}));
-}
-
-// ---------------------------------------------------------------------------------------
-// DscFilter (12)
-
-TEST(DscFilter, StartsAtItsInputAndMatchesEquation12) {
-  blocks::DscFilter block(0.02);
-  EXPECT_TRUE(block.outputs_per_port());
-  EXPECT_TRUE(block.initial_state_from_inputs());
-  EXPECT_EQ(block.continuous_state_size(), 3);
-  ASSERT_EQ(block.input_ports().size(), 1u);
-  EXPECT_EQ(block.input_ports()[0].name, "alpha");
-  ASSERT_EQ(block.output_ports().size(), 2u);
-  EXPECT_EQ(block.output_ports()[0].name, "nu_r");
-  EXPECT_EQ(block.output_ports()[1].name, "nu_r_dot");
-  EXPECT_FALSE(testing::has_feedthrough(block.output_ports()[0]));
-  EXPECT_EQ(feedthrough(block, 1), std::vector<int>{0});
-
-  BlockHarness h(block);
-  const Vector3d alpha0(0.45, -0.3, 0.12);
-  h.set_input(0, alpha0);
-  EXPECT_EQ(h.initial_conditions().first, alpha0);  // nu_r(0) = alpha(0)
-
-  const Vector3d nu_r(0.2, 0.1, -0.05);
-  h.set_state(nu_r);
-  h.set_input(0, nan_vector(3));
-  EXPECT_EQ(h.output(0), nu_r);  // the state, without reading alpha
-
-  const Vector3d alpha(0.5, -0.25, 0.07);
-  h.set_input(0, alpha);
-  const Vector3d expected = (alpha - nu_r) / 0.02;
-  expect_near(h.output(1), expected, 1e-12);
-  expect_near(h.derivatives(), expected, 1e-12);
-}
-
-TEST(DscFilter, Registry) {
-  auto block = make_block("DscFilter", {{"gamma", 0.02}});
-  EXPECT_EQ(block->input_index("alpha"), 0);
-  EXPECT_EQ(block->output_index("nu_r"), 0);
-  EXPECT_EQ(block->output_index("nu_r_dot"), 1);
-  EXPECT_EQ(block->input_ports()[0].width, 3);
-  EXPECT_EQ(block->output_ports()[1].width, 3);
-  EXPECT_TRUE(block->initial_state_from_inputs());
-  auto wide = make_block("DscFilter", {{"gamma", 0.5}, {"width", 2}});
-  EXPECT_EQ(wide->input_ports()[0].width, 2);
-  EXPECT_EQ(wide->continuous_state_size(), 2);
-  BlockHarness h(*wide);
-  h.set_state(Eigen::Vector2d(1.0, -1.0));
-  h.set_input(0, Eigen::Vector2d(2.0, 0.0));
-  EXPECT_EQ(h.derivatives(), Eigen::Vector2d(2.0, 2.0));
-  EXPECT_DIAGRAM_ERROR(make_block("DscFilter", {{"gamma", -0.1}}),
-                       "test.json: /blocks/0/params: DscFilter: gamma must be a positive number, "
-                       "got -0.1");
-  EXPECT_DIAGRAM_ERROR(make_block("DscFilter", {{"gamma", 0.1}, {"width", 0}}),
-                       "test.json: /blocks/0/params/width: expected a width >= 1, got 0");
-  EXPECT_DIAGRAM_ERROR(make_block("DscFilter", Json::object()), "missing parameter 'gamma'");
-  EXPECT_REJECTS_UNKNOWN_PARAMETER("DscFilter", Json({{"gamma", 0.02}}));
-}
-
-// ---------------------------------------------------------------------------------------
-// KineticLaw (13), (17)
-
-TEST(KineticLaw, MatchesEquations13And17) {
-  const Eigen::Matrix3d M = inertia();
-  const Vector3d k2(119.0, 169.0, 13.8);
-  blocks::KineticLaw block(k2, M);
-  EXPECT_TRUE(block.outputs_per_port());
-  const std::vector<std::string> names = {"nu", "nu_r", "nu_r_dot", "estimate"};
-  ASSERT_EQ(block.input_ports().size(), 4u);
-  for (int k = 0; k < 4; ++k) EXPECT_EQ(block.input_ports()[k].name, names[k]);
-  ASSERT_EQ(block.output_ports().size(), 2u);
-  EXPECT_EQ(block.output_ports()[0].name, "tau");
-  EXPECT_EQ(block.output_ports()[1].name, "z2");
-  EXPECT_EQ(feedthrough(block, 0), (std::vector<int>{0, 1, 2, 3}));
-  EXPECT_EQ(feedthrough(block, 1), (std::vector<int>{0, 1}));
-  EXPECT_EQ(block.continuous_state_size(), 0);
-
-  const Vector3d nu(0.32, -0.07, 0.11), nu_r(0.28, 0.04, -0.02), nu_r_dot(0.5, -1.2, 0.9),
-      estimate(3.1, -2.4, 0.6);
-  BlockHarness h(block);
-  h.set_input(0, nu);
-  h.set_input(1, nu_r);
-  h.set_input(2, nu_r_dot);
-  h.set_input(3, estimate);
-  const Vector3d z2(0.32 - 0.28, -0.07 - 0.04, 0.11 + 0.02);
-  const Vector3d M_nu_r_dot(25.8 * 0.5, 33.8 * -1.2 + 1.0948 * 0.9, 1.0948 * -1.2 + 2.76 * 0.9);
-  const Vector3d expected(-119.0 * z2[0] + M_nu_r_dot[0] + 3.1,
-                          -169.0 * z2[1] + M_nu_r_dot[1] - 2.4,
-                          -13.8 * z2[2] + M_nu_r_dot[2] + 0.6);
-  expect_near(h.output(0), expected, 1e-12);
-  expect_near(h.output(1), z2, 1e-15);
-
-  // z2 reads nu and nu_r only.
-  h.set_input(2, nan_vector(3));
-  h.set_input(3, nan_vector(3));
-  expect_near(h.output(1), z2, 1e-15);
-}
-
-TEST(KineticLaw, Registry) {
-  const Json params = {{"k2", {119.0, 169.0, 13.8}},
-                       {"M", {{25.8, 0.0, 0.0}, {0.0, 33.8, 1.0948}, {0.0, 1.0948, 2.76}}}};
-  auto block = make_block("KineticLaw", params);
-  EXPECT_EQ(block->input_index("nu"), 0);
-  EXPECT_EQ(block->input_index("nu_r"), 1);
-  EXPECT_EQ(block->input_index("nu_r_dot"), 2);
-  EXPECT_EQ(block->input_index("estimate"), 3);
-  EXPECT_EQ(block->output_index("tau"), 0);
-  EXPECT_EQ(block->output_index("z2"), 1);
-  for (const auto& port : block->output_ports()) EXPECT_EQ(port.width, 3);
-  Json short_k2 = params;
-  short_k2["k2"] = {1.0, 2.0, 3.0, 4.0};
-  EXPECT_DIAGRAM_ERROR(make_block("KineticLaw", short_k2),
-                       "test.json: /blocks/0/params/k2: expected 3 numbers, got 4");
-  Json small_M = params;
-  small_M["M"] = {{1.0, 0.0}, {0.0, 1.0}};
-  EXPECT_DIAGRAM_ERROR(make_block("KineticLaw", small_M),
-                       "test.json: /blocks/0/params/M: expected a 3x3 matrix, got 2x2");
-  EXPECT_REJECTS_UNKNOWN_PARAMETER("KineticLaw", params);
-}
-
-// ---------------------------------------------------------------------------------------
-// StatePredictor (19)
-
-TEST(StatePredictor, MatchesEquation19) {
-  const Eigen::Matrix3d M = inertia();
-  const Vector3d h1(516.0, 676.0, 55.2), k2(119.0, 169.0, 13.8);
-  blocks::StatePredictor block(M, h1, k2);
-  EXPECT_TRUE(block.outputs_per_port());
-  EXPECT_TRUE(block.initial_state_from_inputs());
-  EXPECT_EQ(block.continuous_state_size(), 3);
-  const std::vector<std::string> names = {"estimate", "tau", "nu"};
-  ASSERT_EQ(block.input_ports().size(), 3u);
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(block.input_ports()[k].name, names[k]);
-  ASSERT_EQ(block.output_ports().size(), 2u);
-  EXPECT_EQ(block.output_ports()[0].name, "nu_hat");
-  EXPECT_EQ(block.output_ports()[1].name, "nu_tilde");
-  EXPECT_FALSE(testing::has_feedthrough(block.output_ports()[0]));
-  EXPECT_EQ(feedthrough(block, 1), std::vector<int>{2});
-
-  BlockHarness h(block);
-  const Vector3d nu0(0.12, -0.05, 0.03);
-  h.set_input(0, Vector3d(1.0, 2.0, 3.0));
-  h.set_input(1, Vector3d(-1.0, 0.5, 0.25));
-  h.set_input(2, nu0);
-  EXPECT_EQ(h.initial_conditions().first, nu0);  // nu_hat(0) = nu(0), Remark 8
-
-  const Vector3d nu_hat(0.31, -0.06, 0.09), nu(0.29, -0.1, 0.12), estimate(4.2, -3.3, 0.8),
-      tau(12.5, -7.1, 2.2);
-  h.set_state(nu_hat);
-  h.set_input(0, nan_vector(3));
-  h.set_input(1, nan_vector(3));
-  h.set_input(2, nan_vector(3));
-  EXPECT_EQ(h.output(0), nu_hat);  // the state, without reading the inputs
-
-  h.set_input(2, nu);
-  const Vector3d nu_tilde = nu_hat - nu;
-  expect_near(h.output(1), nu_tilde, 1e-15);  // with estimate and tau NaN: reads nu only
-  h.set_input(0, estimate);
-  h.set_input(1, tau);
-  expect_near(h.output(1), nu_tilde, 1e-15);
-  h.set_input(1, 2.0 * tau);
-  expect_near(h.output(1), nu_tilde, 1e-15);  // independent of tau
-  h.set_input(1, tau);
-
-  const Vector3d nu_hat_dot = h.derivatives();
-  const Vector3d rhs(-4.2 + 12.5 - (516.0 + 119.0) * nu_tilde[0],
-                     3.3 - 7.1 - (676.0 + 169.0) * nu_tilde[1],
-                     -0.8 + 2.2 - (55.2 + 13.8) * nu_tilde[2]);
-  EXPECT_GT(rhs.cwiseAbs().minCoeff(), 1.0);
-  const Vector3d M_nu_hat_dot(25.8 * nu_hat_dot[0], 33.8 * nu_hat_dot[1] + 1.0948 * nu_hat_dot[2],
-                              1.0948 * nu_hat_dot[1] + 2.76 * nu_hat_dot[2]);
-  expect_near(M_nu_hat_dot, rhs, 1e-12);
-}
-
-TEST(StatePredictor, RejectsASingularInertia) {
-  Eigen::Matrix3d M = Eigen::Matrix3d::Identity();
-  M(2, 2) = 0.0;
-  EXPECT_DIAGRAM_ERROR(blocks::StatePredictor p(M, Vector3d::Ones(), Vector3d::Ones()),
-                       "M must be invertible");
-  // h_i1 may be 0 (the predictor is then damped by k_i2 alone), not negative.
-  EXPECT_DIAGRAM_ERROR(
-      blocks::StatePredictor p(inertia(), Vector3d(1.0, -1.0, 1.0), Vector3d::Ones()),
-      "h[1] must be a number >= 0, got -1");
-  EXPECT_DIAGRAM_ERROR(
-      blocks::StatePredictor p(inertia(), Vector3d::Ones(), Vector3d(1.0, 0.0, 1.0)),
-      "k2[1] must be a positive number, got 0");
-  EXPECT_NO_THROW(blocks::StatePredictor p(inertia(), Vector3d::Zero(), Vector3d::Ones()));
-}
-
-TEST(StatePredictor, Registry) {
-  const Json params = {{"M", {{25.8, 0.0, 0.0}, {0.0, 33.8, 1.0948}, {0.0, 1.0948, 2.76}}},
-                       {"h", {516.0, 676.0, 55.2}},
-                       {"k2", {119.0, 169.0, 13.8}}};
-  auto block = make_block("StatePredictor", params);
-  EXPECT_EQ(block->input_index("estimate"), 0);
-  EXPECT_EQ(block->input_index("tau"), 1);
-  EXPECT_EQ(block->input_index("nu"), 2);
-  EXPECT_EQ(block->output_index("nu_hat"), 0);
-  EXPECT_EQ(block->output_index("nu_tilde"), 1);
-  for (const auto& port : block->input_ports()) EXPECT_EQ(port.width, 3);
-  for (const auto& port : block->output_ports()) EXPECT_EQ(port.width, 3);
-  Json short_h = params;
-  short_h["h"] = {516.0, 676.0};
-  EXPECT_DIAGRAM_ERROR(make_block("StatePredictor", short_h),
-                       "test.json: /blocks/0/params/h: expected 3 numbers, got 2");
-  Json singular = params;
-  singular["M"] = {{1.0, 2.0, 3.0}, {2.0, 4.0, 6.0}, {0.0, 0.0, 1.0}};
-  EXPECT_DIAGRAM_ERROR(make_block("StatePredictor", singular),
-                       "test.json: /blocks/0/params: StatePredictor: M must be invertible");
-  EXPECT_REJECTS_UNKNOWN_PARAMETER("StatePredictor", params);
 }
 
 }  // namespace

@@ -42,8 +42,8 @@ TEST(RadialBasis, EachCentreIsWhereItsIndexSays) {
     for (int iv = 0; iv < 3; ++iv)
       for (int ir = 0; ir < 3; ++ir) {
         SCOPED_TRACE(::testing::Message() << "iu " << iu << " iv " << iv << " ir " << ir);
-        h.set_input(0, Vector3d(grid[iu], grid[iv], grid[ir]));
-        const Eigen::VectorXd phi = h.output(0);
+        h.set_input("x", Vector3d(grid[iu], grid[iv], grid[ir]));
+        const Eigen::VectorXd phi = h.output("phi");
         const int k = 1 + 9 * iu + 3 * iv + ir;  // u slowest, r fastest, after the bias
         EXPECT_EQ(phi[0], 1.0);
         EXPECT_EQ(phi[k], 1.0);
@@ -57,8 +57,8 @@ TEST(RadialBasis, EachCentreIsWhereItsIndexSays) {
 TEST(RadialBasis, AGenericPoint) {
   blocks::RadialBasis block(3, Vector3d(-1.0, 0.0, 1.0), 1.0, true);
   BlockHarness h(block);
-  h.set_input(0, Vector3d(0.3, -0.7, 1.2));
-  const Eigen::VectorXd phi = h.output(0);
+  h.set_input("x", Vector3d(0.3, -0.7, 1.2));
+  const Eigen::VectorXd phi = h.output("phi");
   // Centre (u, v, r) = (1, -1, 0): index 1 + 9*2 + 3*0 + 1 = 20.
   // ||x - c||^2 = 0.7^2 + 0.3^2 + 1.2^2 = 0.49 + 0.09 + 1.44 = 2.02.
   EXPECT_NEAR(phi[20], std::exp(-2.02), 1e-15);
@@ -79,8 +79,8 @@ TEST(RadialBasis, OtherGridWidthAndNoBias) {
   EXPECT_EQ(block.input_ports()[0].width, 2);
   EXPECT_EQ(block.output_ports()[0].width, 4);
   BlockHarness h(block);
-  h.set_input(0, Eigen::Vector2d(0.1, -1.3));
-  const Eigen::VectorXd phi = h.output(0);
+  h.set_input("x", Eigen::Vector2d(0.1, -1.3));
+  const Eigen::VectorXd phi = h.output("phi");
   // Centres in order: (-2, -2), (-2, 0.5), (0.5, -2), (0.5, 0.5).
   const double w2 = 0.64;
   EXPECT_NEAR(phi[0], std::exp(-(2.1 * 2.1 + 0.7 * 0.7) / w2), 1e-15);
@@ -102,13 +102,13 @@ TEST(RadialBasis, RejectsBadParameters) {
 
 TEST(RadialBasis, Registry) {
   auto block = make_block("RadialBasis", Json::object());
-  EXPECT_EQ(block->input_index("x"), 0);
-  EXPECT_EQ(block->output_index("phi"), 0);
+  EXPECT_EQ(block->input_index("x"), blocks::RadialBasis::kX);
+  EXPECT_EQ(block->output_index("phi"), blocks::RadialBasis::kPhi);
   EXPECT_EQ(block->input_ports()[0].width, 3);
   EXPECT_EQ(block->output_ports()[0].width, 28);
   BlockHarness h(*block);
-  h.set_input(0, Vector3d(1.0, -1.0, 0.0));
-  const Eigen::VectorXd phi = h.output(0);
+  h.set_input("x", Vector3d(1.0, -1.0, 0.0));
+  const Eigen::VectorXd phi = h.output("phi");
   EXPECT_EQ(phi[0], 1.0);
   EXPECT_EQ(phi[20], 1.0);
 
@@ -189,8 +189,8 @@ TEST(AdaptiveWeights, MatchesEquation20) {
   const Vector3d e(0.021, -0.013, 0.008);
   BlockHarness h(block);
   h.set_state(column_major(W));
-  h.set_input(0, phi);
-  h.set_input(1, e);
+  h.set_input("phi", phi);
+  h.set_input("e", e);
 
   const Eigen::VectorXd xdot = h.derivatives();
   double squares = 0.0;
@@ -201,19 +201,19 @@ TEST(AdaptiveWeights, MatchesEquation20) {
       squares += expected * expected;
     }
 
-  const Eigen::VectorXd estimate = h.output(0);
+  const Eigen::VectorXd estimate = h.output("estimate");
   for (int j = 0; j < kN; ++j) {
     double sum = 0.0;
     for (int i = 0; i < kS; ++i) sum += W(i, j) * phi[i];
     EXPECT_NEAR(estimate[j], sum, 1e-14) << "estimate " << j;
   }
-  EXPECT_NEAR(h.output(1)[0], std::sqrt(squares), 1e-12);
+  EXPECT_NEAR(h.output("rate_norm")[0], std::sqrt(squares), 1e-12);
 
   // The estimate does not read e.
-  h.set_input(1, Vector3d(-5.0, 7.0, 0.3));
-  EXPECT_EQ(h.output(0), estimate);
-  h.set_input(1, nan_vector(kN));
-  EXPECT_EQ(h.output(0), estimate);
+  h.set_input("e", Vector3d(-5.0, 7.0, 0.3));
+  EXPECT_EQ(h.output("estimate"), estimate);
+  h.set_input("e", nan_vector(kN));
+  EXPECT_EQ(h.output("estimate"), estimate);
 }
 
 TEST(AdaptiveWeights, WithMinusZ2ItIsTheNdscLaw) {
@@ -225,8 +225,8 @@ TEST(AdaptiveWeights, WithMinusZ2ItIsTheNdscLaw) {
   const Vector3d z2(0.04, -0.11, 0.02);
   BlockHarness h(block);
   h.set_state(column_major(W));
-  h.set_input(0, phi);
-  h.set_input(1, -z2);
+  h.set_input("phi", phi);
+  h.set_input("e", -z2);
   const Eigen::VectorXd xdot = h.derivatives();
   for (int i = 0; i < kS; ++i)
     for (int j = 0; j < kN; ++j)
@@ -253,10 +253,10 @@ TEST(AdaptiveWeights, RejectsBadParameters) {
 TEST(AdaptiveWeights, Registry) {
   const Json params = {{"gamma", 10000.0}, {"leakage", 0.001}, {"basis_size", 28}};
   auto block = make_block("AdaptiveWeights", params);
-  EXPECT_EQ(block->input_index("phi"), 0);
-  EXPECT_EQ(block->input_index("e"), 1);
-  EXPECT_EQ(block->output_index("estimate"), 0);
-  EXPECT_EQ(block->output_index("rate_norm"), 1);
+  EXPECT_EQ(block->input_index("phi"), blocks::AdaptiveWeights::kPhi);
+  EXPECT_EQ(block->input_index("e"), blocks::AdaptiveWeights::kE);
+  EXPECT_EQ(block->output_index("estimate"), blocks::AdaptiveWeights::kEstimate);
+  EXPECT_EQ(block->output_index("rate_norm"), blocks::AdaptiveWeights::kRateNorm);
   EXPECT_EQ(block->input_ports()[0].width, 28);
   EXPECT_EQ(block->input_ports()[1].width, 3);
   EXPECT_EQ(block->output_ports()[0].width, 3);

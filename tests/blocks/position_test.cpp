@@ -22,18 +22,10 @@ namespace {
 
 using Eigen::Vector3d;
 using testing::BlockHarness;
+using testing::expect_near;
+using testing::feedthrough;
 using testing::make_block;
 using testing::nan_vector;
-
-void expect_near(const Eigen::VectorXd& actual, const Eigen::VectorXd& expected, double tol) {
-  ASSERT_EQ(actual.size(), expected.size());
-  for (Eigen::Index k = 0; k < actual.size(); ++k)
-    EXPECT_NEAR(actual[k], expected[k], tol) << "entry " << k;
-}
-
-std::vector<int> feedthrough(const Block& b, int port) {
-  return b.output_ports()[static_cast<std::size_t>(port)].feedthrough_inputs;
-}
 
 Eigen::VectorXd stack(const Vector3d& a, const Vector3d& b) {
   Eigen::VectorXd out(6);
@@ -73,8 +65,8 @@ TEST(ZPredictor, StartsAtZ1AndZeroOmega) {
   blocks::ZPredictor block(2.0, Vector3d(140.0, 120.0, 90.0), Vector3d(2.0, 3.0, 1.5), 500.0, 0.01);
   BlockHarness h(block);
   const Vector3d z1_0(0.45, -0.3, 0.12);
-  h.set_input(0, z1_0);
-  h.set_input(1, nan_vector(3));  // the initial state does not depend on nu
+  h.set_input("z1", z1_0);
+  h.set_input("nu", nan_vector(3));  // the initial state does not depend on nu
   const Eigen::VectorXd x0 = h.initial_conditions().first;
   ASSERT_EQ(x0.size(), 6);
   EXPECT_EQ(Eigen::VectorXd(x0.head(3)), Eigen::VectorXd(z1_0));     // z_hat(0) = z1(0)
@@ -92,19 +84,19 @@ TEST(ZPredictor, MatchesEquations52And53) {
   h.set_state(stack(z_hat, omega_hat));
 
   // The states, without reading the inputs.
-  h.set_input(0, nan_vector(3));
-  h.set_input(1, nan_vector(3));
-  EXPECT_EQ(h.output(0), Eigen::VectorXd(omega_hat));
-  EXPECT_EQ(h.output(1), Eigen::VectorXd(z_hat));
+  h.set_input("z1", nan_vector(3));
+  h.set_input("nu", nan_vector(3));
+  EXPECT_EQ(h.output("omega_hat"), Eigen::VectorXd(omega_hat));
+  EXPECT_EQ(h.output("z_hat"), Eigen::VectorXd(z_hat));
 
-  h.set_input(0, z1);
+  h.set_input("z1", z1);
   const Vector3d z_tilde(0.31 - 0.27, -0.42 + 0.35, 0.17 - 0.21);
-  expect_near(h.output(2), z_tilde, 1e-15);  // with nu NaN: reads z1 only
-  h.set_input(1, nu);
-  expect_near(h.output(2), z_tilde, 1e-15);
-  h.set_input(1, Vector3d(-1.3, 2.2, -0.9));
-  expect_near(h.output(2), z_tilde, 1e-15);  // independent of nu
-  h.set_input(1, nu);
+  expect_near(h.output("z_tilde"), z_tilde, 1e-15);  // with nu NaN: reads z1 only
+  h.set_input("nu", nu);
+  expect_near(h.output("z_tilde"), z_tilde, 1e-15);
+  h.set_input("nu", Vector3d(-1.3, 2.2, -0.9));
+  expect_near(h.output("z_tilde"), z_tilde, 1e-15);  // independent of nu
+  h.set_input("nu", nu);
 
   // S z_hat = [-z_hat_2, z_hat_1, 0], so -r S z_hat = [r z_hat_2, -r z_hat_1, 0].
   const double r = 0.3;
@@ -122,7 +114,7 @@ TEST(ZPredictor, MatchesEquations52And53) {
   expect_near(xdot.tail(3), expected_omega_hat_dot, 1e-12);
 
   // The rotation term alone: with r -> -r only -r S z_hat changes sign.
-  h.set_input(1, Vector3d(0.4, -0.12, -0.3));
+  h.set_input("nu", Vector3d(0.4, -0.12, -0.3));
   const Eigen::VectorXd flipped = h.derivatives();
   EXPECT_NEAR(flipped[0], expected_z_hat_dot[0] - 2.0 * r * -0.42, 1e-12);
   EXPECT_NEAR(flipped[1], expected_z_hat_dot[1] + 2.0 * r * 0.31, 1e-12);
@@ -151,11 +143,11 @@ TEST(ZPredictor, Registry) {
   auto block = make_block("ZPredictor", params);
   ASSERT_EQ(block->input_ports().size(), 2u);
   ASSERT_EQ(block->output_ports().size(), 3u);
-  EXPECT_EQ(block->input_index("z1"), 0);
-  EXPECT_EQ(block->input_index("nu"), 1);
-  EXPECT_EQ(block->output_index("omega_hat"), 0);
-  EXPECT_EQ(block->output_index("z_hat"), 1);
-  EXPECT_EQ(block->output_index("z_tilde"), 2);
+  EXPECT_EQ(block->input_index("z1"), blocks::ZPredictor::kZ1);
+  EXPECT_EQ(block->input_index("nu"), blocks::ZPredictor::kNu);
+  EXPECT_EQ(block->output_index("omega_hat"), blocks::ZPredictor::kOmegaHat);
+  EXPECT_EQ(block->output_index("z_hat"), blocks::ZPredictor::kZHat);
+  EXPECT_EQ(block->output_index("z_tilde"), blocks::ZPredictor::kZTilde);
   for (const auto& port : block->input_ports()) EXPECT_EQ(port.width, 3) << port.name;
   for (const auto& port : block->output_ports()) EXPECT_EQ(port.width, 3) << port.name;
   EXPECT_EQ(block->continuous_state_size(), 6);
@@ -165,8 +157,8 @@ TEST(ZPredictor, Registry) {
   // The scalar gains stand for three equal entries: check one derivative.
   BlockHarness h(*block);
   h.set_state(stack(Vector3d(0.1, 0.2, -0.3), Vector3d(0.01, -0.02, 0.03)));
-  h.set_input(0, Vector3d(0.1, 0.25, -0.3));
-  h.set_input(1, Vector3d(0.0, 0.0, 0.5));
+  h.set_input("z1", Vector3d(0.1, 0.25, -0.3));
+  h.set_input("nu", Vector3d(0.0, 0.0, 0.5));
   const Eigen::VectorXd xdot = h.derivatives();
   // z_tilde = (0, -0.05, 0); -r S z_hat = (0.5 * 0.2, -0.5 * 0.1, 0)
   EXPECT_NEAR(xdot[0], 0.5 * 0.2 + (0.0 - 0.01) - 142.0 * 0.0, 1e-12);
@@ -283,25 +275,25 @@ TEST(PositionVirtualLaw, MatchesEquation54) {
   EXPECT_EQ(block.continuous_state_size(), 0);
   const Vector3d z1(0.3, -0.45, 0.12), omega_hat(0.25, 0.08, -0.1);
   BlockHarness h(block);
-  h.set_input(0, z1);
-  h.set_input(1, omega_hat);
+  h.set_input("z1", z1);
+  h.set_input("omega_hat", omega_hat);
   const Vector3d expected(-2.0 * 0.3 / 2.0 + 0.25, 3.5 * 0.45 / 2.0 + 0.08,
                           -0.75 * 0.12 / 2.0 - 0.1);
-  expect_near(h.output(0), expected, 1e-15);
+  expect_near(h.output("alpha"), expected, 1e-15);
 }
 
 TEST(PositionVirtualLaw, Registry) {
   const Json params = {{"k1", 2.0}, {"a_d", 1.0}};
   auto block = make_block("PositionVirtualLaw", params);
-  EXPECT_EQ(block->input_index("z1"), 0);
-  EXPECT_EQ(block->input_index("omega_hat"), 1);
-  EXPECT_EQ(block->output_index("alpha"), 0);
+  EXPECT_EQ(block->input_index("z1"), blocks::PositionVirtualLaw::kZ1);
+  EXPECT_EQ(block->input_index("omega_hat"), blocks::PositionVirtualLaw::kOmegaHat);
+  EXPECT_EQ(block->output_index("alpha"), blocks::PositionVirtualLaw::kAlpha);
   for (const auto& port : block->input_ports()) EXPECT_EQ(port.width, 3) << port.name;
   EXPECT_EQ(block->output_ports()[0].width, 3);
   BlockHarness h(*block);
-  h.set_input(0, Vector3d(0.1, -0.2, 0.3));
-  h.set_input(1, Vector3d(1.0, 2.0, -3.0));
-  expect_near(h.output(0), Vector3d(0.8, 2.4, -3.6), 1e-15);
+  h.set_input("z1", Vector3d(0.1, -0.2, 0.3));
+  h.set_input("omega_hat", Vector3d(1.0, 2.0, -3.0));
+  expect_near(h.output("alpha"), Vector3d(0.8, 2.4, -3.6), 1e-15);
   EXPECT_DIAGRAM_ERROR(make_block("PositionVirtualLaw", {{"k1", {2.0, 2.0}}, {"a_d", 1.0}}),
                        "test.json: /blocks/0/params/k1: expected 3 numbers, got 2");
   EXPECT_DIAGRAM_ERROR(make_block("PositionVirtualLaw", {{"k1", 2.0}, {"a_d", 0.0}}),
