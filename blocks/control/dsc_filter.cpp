@@ -4,16 +4,11 @@
 #include <vector>
 
 #include "blocks/control/control_params.hpp"
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kAlpha = 0;
-constexpr int kNuR = 0;
-constexpr int kNuRDot = 1;
-
 double checked_inverse(double gamma) {
   control::detail::require_positive("gamma", gamma);
   return 1.0 / gamma;
@@ -58,7 +53,7 @@ FLOTILLA_REGISTER_BLOCK(dsc_filter, {
                                 "feedthrough)"},
               {"nu_r_dot", "width", "(alpha - nu_r) / gamma (direct feedthrough on alpha)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<DscFilter>(p.scalar("gamma"), detail::width_param(p, "width", 3));
+    return std::make_unique<DscFilter>(p.scalar("gamma"), p.width("width", 3));
   },
 })
 // clang-format on

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "blocks/generic/param_helpers.hpp"
 #include "framework/engine/registry.hpp"
 
 namespace flotilla::blocks {
@@ -18,9 +17,9 @@ Quadrature::Quadrature(int width) {
 
 void Quadrature::outputs(const Context& ctx) const {
   const double x = ctx.state()[0];
-  ctx.output(0)[0] = x;
+  ctx.output(kIntegral)[0] = x;
   // x never decreases from 0; clamp an integration error's tiny negative excursion.
-  ctx.output(1)[0] = std::sqrt(std::max(x, 0.0));
+  ctx.output(kNorm)[0] = std::sqrt(std::max(x, 0.0));
 }
 
 void Quadrature::derivatives(const Context& ctx, VectorMap xdot) const {
@@ -37,7 +36,7 @@ FLOTILLA_REGISTER_BLOCK(quadrature, {
   .outputs = {{"integral", "1", "x = integral of ||u||^2 from 0 (no feedthrough)"},
               {"norm", "1", "sqrt(x), the truncated L2 norm of u (no feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    return std::make_unique<Quadrature>(detail::width_param(p, "width", 1));
+    return std::make_unique<Quadrature>(p.width("width", 1));
   },
 })
 // clang-format on

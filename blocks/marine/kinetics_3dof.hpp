@@ -18,14 +18,14 @@ namespace flotilla::blocks {
 // may read f without an algebraic loop through tau.
 class Kinetics3Dof final : public Block {
  public:
+  static constexpr int kTau = 0, kTauW = 1, kEta = 2;  // inputs
+  static constexpr int kNu = 0, kF = 1;                // outputs
+
   explicit Kinetics3Dof(models::VesselModel model,
                         const Eigen::Vector3d& initial_condition = Eigen::Vector3d::Zero());
   void output(const Context& ctx, int port) const override;
   void derivatives(const Context& ctx, VectorMap xdot) const override;
   void initial_conditions(const Context& ctx, VectorMap x0, VectorMap xd0) const override;
-
-  const models::VesselModel& model() const { return model_; }
-  const Eigen::Matrix3d& mass_inverse() const { return mass_inverse_; }
 
  private:
   models::VesselModel model_;

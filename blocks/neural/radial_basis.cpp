@@ -10,8 +10,6 @@
 namespace flotilla::blocks {
 
 namespace {
-constexpr int kX = 0;
-
 // g^d, the number of centres, checked against the largest port width.
 int centre_count(int dimension, Eigen::Index grid_size) {
   if (dimension < 1) throw DiagramError("dimension must be >= 1, got " + std::to_string(dimension));
@@ -19,10 +17,9 @@ int centre_count(int dimension, Eigen::Index grid_size) {
   std::int64_t count = 1;
   for (int a = 0; a < dimension; ++a) {
     count *= grid_size;
-    if (count + 1 > detail::kMaxWidth)
+    if (count + 1 > kMaxPortWidth)
       throw DiagramError("too many centres: " + std::to_string(grid_size) + "^" +
-                         std::to_string(dimension) + " exceeds " +
-                         std::to_string(detail::kMaxWidth));
+                         std::to_string(dimension) + " exceeds " + std::to_string(kMaxPortWidth));
   }
   return static_cast<int>(count);
 }
@@ -39,23 +36,22 @@ RadialBasis::RadialBasis(int dimension, const Eigen::VectorXd& grid, double widt
   const int count = centre_count(dimension, grid.size());
   if (!grid.allFinite()) throw DiagramError("grid must have finite values");
   const auto g = static_cast<int>(grid.size());
-  centres_.resize(dimension, count);
+  centres_by_axis_.resize(count, dimension);
   // Centre k: its coordinates are the base-g digits of k, the first axis the most significant.
   for (int k = 0; k < count; ++k) {
     int rest = k;
     for (int a = dimension - 1; a >= 0; --a) {
-      centres_(a, k) = grid[rest % g];
+      centres_by_axis_(k, a) = grid[rest % g];
       rest /= g;
     }
   }
-  centres_by_axis_ = centres_.transpose();
   declare_input("x", dimension);
   declare_output("phi", first_ + count, true);
 }
 
 void RadialBasis::outputs(const Context& ctx) const {
   const ConstVectorMap x = ctx.input(kX);
-  VectorMap phi = ctx.output(0);
+  VectorMap phi = ctx.output(kPhi);
   if (first_ == 1) phi[0] = 1.0;  // the bias
   // g_k = exp(-||x - c_k||^2 / w^2): the squared distances axis by axis over all centres
   // at once (contiguous, vectorised), summed in the order of ||.||^2, then the exponentials.
@@ -81,7 +77,7 @@ FLOTILLA_REGISTER_BLOCK(radial_basis, {
                "[1, g_1, ..., g_G], centres with the first coordinate varying slowest "
                "(direct feedthrough)"}},
   .make = [](const Params& p) -> std::unique_ptr<Block> {
-    const int dimension = detail::width_param(p, "dimension", 3);
+    const int dimension = p.width("dimension", 3);
     Eigen::VectorXd grid = Eigen::Vector3d(-1.0, 0.0, 1.0);
     if (p.has("grid")) grid = p.vector("grid");
     return std::make_unique<RadialBasis>(dimension, grid, p.scalar("width", 1.0),

@@ -18,17 +18,17 @@ namespace flotilla::blocks {
 // feedthrough).
 class RadialBasis final : public Block {
  public:
+  static constexpr int kX = 0;    // input
+  static constexpr int kPhi = 0;  // output
+
   // grid: the centre coordinates on each axis (non-empty); width: w > 0.
   RadialBasis(int dimension, const Eigen::VectorXd& grid, double width, bool bias);
   void outputs(const Context& ctx) const override;
 
-  int basis_size() const { return output_ports()[0].width; }
-  // c_k, column k, k = 0 .. G - 1.
-  const Eigen::MatrixXd& centres() const { return centres_; }
+  int basis_size() const { return output_ports()[kPhi].width; }
 
  private:
-  Eigen::MatrixXd centres_;          // d x G
-  Eigen::MatrixXd centres_by_axis_;  // G x d: each axis' coordinates contiguous
+  Eigen::MatrixXd centres_by_axis_;  // G x d, row k = c_k: each axis' coordinates contiguous
   double inverse_width_squared_;
   int first_;  // the index in phi of g_1: 1 with the bias, else 0
 };
