@@ -3,7 +3,7 @@
 
 namespace flotilla::blocks {
 
-// The dynamic-surface-control filter (12) (SCENARIO.md, section 5), element-wise:
+// The dynamic-surface-control filter (12) (docs/scenario.md, section 5), element-wise:
 //
 //   gamma nu_r_dot = alpha - nu_r,   nu_r(0) = alpha(0),
 //

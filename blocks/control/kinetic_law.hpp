@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// The kinetic law (17) of vessel i with the second surface (13) (SCENARIO.md, section 5):
+// The kinetic law (17) of vessel i with the second surface (13) (docs/scenario.md, section 5):
 //
 //   z_i2 = nu_i - nu_ir,                                            (13)
 //   tau_i = -k_i2 z_i2 + M nu_ir_dot + W_hat_i^T phi,               (17)

@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// The feed-forward of the virtual law (11) of vessel i (SCENARIO.md, section 5):
+// The feed-forward of the virtual law (11) of vessel i (docs/scenario.md, section 5):
 //
 //   v = sum_j a_ij R_i^T R_j nu_j + a_i0 R_i^T eta0_dot,
 //

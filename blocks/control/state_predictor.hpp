@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// The state predictor (19) of PNDSC (SCENARIO.md, section 5):
+// The state predictor (19) of PNDSC (docs/scenario.md, section 5):
 //
 //   M nu_hat_dot = -W_hat^T phi + tau - (h_i1 + k_i2) nu_tilde,   nu_tilde = nu_hat - nu,
 //

@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// The distributed surface error of vessel i, eq. (6) of the paper (SCENARIO.md, section 5):
+// The distributed surface error of vessel i, eq. (6) of the paper (docs/scenario.md, section 5):
 //
 //   z_i1 = R_i^T { sum_j a_ij (eta_i - P_i - eta_j + P_j) + a_i0 (eta_i - P_i - eta_0) },
 //

@@ -11,10 +11,10 @@ namespace flotilla::blocks {
 //
 // with k_i1 = diag(k1), a_id = d_i + a_i0. Two registered types:
 //
-//   VirtualLaw (11) (SCENARIO.md, section 5): alpha_i1 = (-k_i1 z_i1 + feedforward) / a_id,
+//   VirtualLaw (11) (docs/scenario.md, section 5): alpha_i1 = (-k_i1 z_i1 + feedforward) / a_id,
 //     s = 1 / a_id, the feed-forward sum_j a_ij R_i^T R_j nu_j + a_i0 R_i^T eta0_dot of
 //     NeighborFeedforward (input "feedforward");
-//   PositionVirtualLaw (54) (SCENARIO.md, section 6), of the Section 4 controller, which
+//   PositionVirtualLaw (54) (docs/scenario.md, section 7), of the Section 4 controller, which
 //     uses relative positions only: alpha_i2 = -k_i1 z_i1 / a_id + omega_hat, s = 1, the
 //     estimate omega_hat of ZPredictor (53) (input "omega_hat") in place of the
 //     neighbours' velocities of (11).

@@ -6,7 +6,7 @@
 namespace flotilla::blocks {
 
 // The z-predictor (52) and the omega update (53) of the Section 4 controller, which uses
-// relative positions only (SCENARIO.md, section 6):
+// relative positions only (docs/scenario.md, section 7):
 //
 //   z_hat_dot     = -r_i S z_hat + a_id (nu_i - omega_hat) - (h_i2 + k_i1) z_tilde,   (52)
 //   omega_hat_dot = Gamma_omega (a_id z_tilde - k_omega omega_hat),                   (53)

@@ -7,10 +7,10 @@
 
 namespace flotilla::blocks {
 
-// Band-limited white noise (SCENARIO.md, section 2): y is constant on each
+// Band-limited white noise (docs/scenario.md, section 2): y is constant on each
 // [t_k, t_{k+1}), y[c] = sigma[c] n_k[c] with n_k[c] standard normal. At sample
 // k = 0, 1, 2, ... the block draws n_k[0], ..., n_k[width - 1] in that order from one
-// SplitMix64 stream seeded with `seed` (framework/random.hpp), so n_k[c] is the normal
+// SplitMix64 stream seeded with `seed` (framework/engine/random.hpp), so n_k[c] is the normal
 // of index k * width + c of that stream.
 //
 // The sample counter k is the block's one discrete state (a double counts exactly up

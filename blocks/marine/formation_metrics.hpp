@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// The formation and centroid errors of N vessels (SCENARIO.md, section 8):
+// The formation and centroid errors of N vessels (docs/scenario.md, section 9):
 //   (4)  e_F = max_{i,j} || eta_i - eta_j - (P_i - P_j) ||
 //   (5)  e_C = || (1/N) sum_i eta_i - eta_0 ||
 // over the full poses eta_i = [x_i, y_i, psi_i] (Euclidean norms of 3-vectors).

@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// A first-order Gauss-Markov process (SCENARIO.md, section 2), element-wise:
+// A first-order Gauss-Markov process (docs/scenario.md, section 2), element-wise:
 //   b_dot = -b / T + w,   b(0) = initial_condition,
 // driven by white noise w (a BandLimitedWhiteNoise block with sigma = sigma_w, see
 // models/gauss_markov.hpp). For a constant w the stationary b is T w.

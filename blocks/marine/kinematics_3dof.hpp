@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// The kinematics of a 3-DOF surface vessel, (1) of the paper (SCENARIO.md, section 1):
+// The kinematics of a 3-DOF surface vessel, (1) of the paper (docs/scenario.md, section 1):
 //   eta_dot = R(psi) nu,  eta = [x, y, psi] earth-fixed,  nu = [u, v, r] body-fixed,
 //   R(psi) = [[cos psi, -sin psi, 0], [sin psi, cos psi, 0], [0, 0, 1]].
 // Input "nu" (3); output "eta" (3, the state, no feedthrough); eta(0) = initial_condition.

@@ -6,7 +6,7 @@
 
 namespace flotilla::blocks {
 
-// The kinetics of a 3-DOF surface vessel, (2) of the paper (SCENARIO.md, section 1):
+// The kinetics of a 3-DOF surface vessel, (2) of the paper (docs/scenario.md, section 1):
 //   M nu_dot = -C(nu) nu - D(nu) nu + tau + R(psi)^T tau_w,
 // with M, C(nu) and D(nu) from a models::VesselModel, solved with M^{-1} computed once.
 //

@@ -3,7 +3,7 @@
 
 namespace flotilla::blocks {
 
-// The leader n_0 of SCENARIO.md, section 4: a circle of radius R at angular rate w,
+// The leader n_0 of docs/scenario.md, section 4: a circle of radius R at angular rate w,
 // starting at the origin heading along x, its heading unwrapped:
 //   eta0(t)     = [R sin(w t), R - R cos(w t), w t]
 //   eta0_dot(t) = [R w cos(w t), R w sin(w t), w]

@@ -5,13 +5,13 @@
 
 namespace flotilla::blocks {
 
-// The neural weights' adaptive law (20) (SCENARIO.md, section 5):
+// The neural weights' adaptive law (20) (docs/scenario.md, section 5):
 //
 //   W_hat_dot = Gamma (phi e^T - k_W W_hat),
 //
 // W_hat an s x n matrix, phi (s) the basis, e (n) the learning signal. With e = nu_tilde
 // (StatePredictor) this is PNDSC's law (20); with e = -z_i2 it is the NDSC law
-// -Gamma (phi z_i2^T + k_W W_hat) of SCENARIO.md.
+// -Gamma (phi z_i2^T + k_W W_hat) of docs/scenario.md.
 //
 // State: W_hat, column-major: state index i + s j holds W_hat(i, j) (column j: the
 // weights of output j). Inputs "phi" (s) and "e" (n). Outputs, per port: "estimate"

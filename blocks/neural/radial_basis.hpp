@@ -5,7 +5,7 @@
 
 namespace flotilla::blocks {
 
-// A Gaussian radial basis on a regular grid (SCENARIO.md, section 5):
+// A Gaussian radial basis on a regular grid (docs/scenario.md, section 5):
 //
 //   phi(x) = [1, g_1(x), ..., g_G(x)] (bias first; without it [g_1, ..., g_G]),
 //   g_k(x) = exp(-||x - c_k||^2 / w^2),

@@ -37,17 +37,6 @@ Json read_diagram_file(const std::string& file, const SourceLocation* included_a
   return root;
 }
 
-// Guards against sizes that would exhaust memory: any integer "width"-like value.
-constexpr std::int64_t kMaxWidth = 10'000'000;
-
-void check_widths(const Json& params, const SourceLocation& at) {
-  for (const auto& [k, v] : params.items())
-    if ((k == "width" || k == "size" || k == "inputs") && v.is_number() &&
-        (v.get<double>() > static_cast<double>(kMaxWidth)))
-      throw DiagramError(at / ("/" + k),
-                         v.dump() + " is too large (at most " + std::to_string(kMaxWidth) + ")");
-}
-
 // One file of the diagram as it is loaded: where it is, its instance path, its parameters.
 struct FileContext {
   const std::string& file;
@@ -222,7 +211,6 @@ class Loader {
       local.kind = type == "Inport" ? Kind::kInport : Kind::kOutport;
       return;
     }
-    check_widths(params, at / "/params");
     // Params and blocks locate their errors by pointer ("/blocks/3/params/gain: ...");
     // load_file locates them in this file.
     builder_.add(full, Registry::global().make(type, Params(params, at.pointer + "/params")), at,
@@ -238,9 +226,9 @@ class Loader {
         throw DiagramError(at / ("/params/" + k), "unknown parameter '" + k + "' for " + type.name +
                                                       " (it takes: " + join_or_none(takes) + ")");
     const auto width = Params(params, at.pointer + "/params").integer("width", 1);
-    if (width < 1 || width > kMaxWidth)
+    if (width < 1 || width > kMaxPortWidth)
       throw DiagramError(at / "/params/width",
-                         "expected an integer from 1 to " + std::to_string(kMaxWidth));
+                         "expected an integer from 1 to " + std::to_string(kMaxPortWidth));
     const bool input = type.name == "Inport";
     builder_.add_port(full, static_cast<int>(width), port_description(name, input, prefix), at);
   }

@@ -1,4 +1,4 @@
-// The distributed control blocks of the paper's Section 3 (SCENARIO.md, section 5) that
+// The distributed control blocks of the paper's Section 3 (docs/scenario.md, section 5) that
 // combine the neighbours' information: SurfaceError (6), NeighborFeedforward and
 // VirtualLaw (11) (DscFilter, KineticLaw and StatePredictor: kinetic_law_test.cpp). Expected values
 // are computed here from the equations, with the rotation written out by hand.

@@ -1,4 +1,4 @@
-// The ocean disturbance of SCENARIO.md section 2, assembled as in the vessel diagram
+// The ocean disturbance of docs/scenario.md section 2, assembled as in the vessel diagram
 // (BandLimitedWhiteNoise -> GaussMarkov), against its stationary statistics.
 #include <gtest/gtest.h>
 

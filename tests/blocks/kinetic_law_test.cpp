@@ -1,4 +1,4 @@
-// The control blocks of the paper's Section 3 (SCENARIO.md, section 5) after the virtual
+// The control blocks of the paper's Section 3 (docs/scenario.md, section 5) after the virtual
 // law: DscFilter (12), KineticLaw (13), (17) and StatePredictor (19). Expected values are
 // computed here from the equations.
 #include <gtest/gtest.h>
@@ -22,7 +22,7 @@ using testing::feedthrough;
 using testing::make_block;
 using testing::nan_vector;
 
-// CyberShip II's inertia matrix (SCENARIO.md, section 1).
+// CyberShip II's inertia matrix (docs/scenario.md, section 1).
 Eigen::Matrix3d inertia() {
   Eigen::Matrix3d M;
   M << 25.8, 0.0, 0.0, 0.0, 33.8, 1.0948, 0.0, 1.0948, 2.76;

@@ -1,4 +1,4 @@
-// Marine blocks around the vessel (SCENARIO.md, sections 2, 4 and 8): the GaussMarkov
+// Marine blocks around the vessel (docs/scenario.md, sections 2, 4 and 8): the GaussMarkov
 // disturbance, the LeaderTrajectory and the FormationMetrics (4), (5). Expected values are
 // written out from the equations.
 #include <gtest/gtest.h>
@@ -173,7 +173,7 @@ TEST(LeaderTrajectory, Registry) {
 
 // ---- FormationMetrics -----------------------------------------------------------------------
 
-// The paper's formation P_1 ... P_5 (SCENARIO.md, section 4), one row each.
+// The paper's formation P_1 ... P_5 (docs/scenario.md, section 4), one row each.
 Eigen::MatrixXd pentagon() {
   const double a = 2.0 * std::numbers::pi / 5.0, b = std::numbers::pi / 5.0;
   Eigen::MatrixXd P(5, 3);

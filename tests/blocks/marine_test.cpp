@@ -1,4 +1,4 @@
-// The vessel's blocks (SCENARIO.md, section 1): Kinematics3Dof (1) and Kinetics3Dof (2) with
+// The vessel's blocks (docs/scenario.md, section 1): Kinematics3Dof (1) and Kinetics3Dof (2) with
 // its lumped uncertainty (14) (the other marine blocks: marine_signals_test.cpp). Expected
 // values are written out from the equations, not computed by the model.
 #include <gtest/gtest.h>
@@ -43,7 +43,7 @@ Eigen::Matrix3d rotation_by_hand(double psi) {
   return R;
 }
 
-// M, C(nu) and D(nu) as printed in SCENARIO.md, section 1.
+// M, C(nu) and D(nu) as printed in docs/scenario.md, section 1.
 Eigen::Matrix3d paper_mass() {
   Eigen::Matrix3d M;
   M << 25.8, 0, 0, 0, 33.8, 1.0948, 0, 1.0948, 2.76;

@@ -1,4 +1,4 @@
-// The neural blocks (SCENARIO.md, section 5): RadialBasis, the basis phi, and
+// The neural blocks (docs/scenario.md, section 5): RadialBasis, the basis phi, and
 // AdaptiveWeights, the adaptive law (20) (and the NDSC law with e = -z2).
 #include <gtest/gtest.h>
 

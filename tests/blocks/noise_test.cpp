@@ -1,4 +1,4 @@
-// framework/random.hpp (SplitMix64, uniforms, Box-Muller normals) and BandLimitedWhiteNoise.
+// framework/engine/random.hpp (SplitMix64, uniforms, Box-Muller normals) and BandLimitedWhiteNoise.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,7 +18,7 @@ namespace {
 using testing::BlockHarness;
 using testing::make_block;
 
-// An independent, straightforward implementation of SCENARIO.md section 2.
+// An independent, straightforward implementation of docs/scenario.md section 2.
 struct ReferenceGenerator {
   std::uint64_t s;
   std::uint64_t next() {

@@ -1,5 +1,5 @@
 // The control blocks of the paper's Section 4, which uses relative positions only
-// (SCENARIO.md, section 6): ZPredictor (52), (53) and PositionVirtualLaw (54). Expected
+// (docs/scenario.md, section 7): ZPredictor (52), (53) and PositionVirtualLaw (54). Expected
 // values are computed here from the equations, with S and the products written out by hand.
 #include <gtest/gtest.h>
 
@@ -189,7 +189,7 @@ TEST(ZPredictor, Registry) {
   EXPECT_REJECTS_UNKNOWN_PARAMETER("ZPredictor", params);
 }
 
-// The leakage bias (SCENARIO.md, section 6). Let the true surface error obey
+// The leakage bias (docs/scenario.md, section 7). Let the true surface error obey
 // z_dot = a_d (nu - omega) with r = 0, nu = 0 and a constant omega, so z(t) = -a_d omega t,
 // and drive the predictor with z1 = z. Write K = h2 + k1 and e = z_tilde = z_hat - z. Then
 //
@@ -206,7 +206,7 @@ TEST(ZPredictor, Registry) {
 //
 //   omega_hat = omega / (1 + K k_omega / a_d^2),   e = k_omega omega_hat / a_d.
 //
-// For a_d = 1 this is SCENARIO.md's factor 1 / (1 + K k_omega / a_d); for a_d != 1 the
+// For a_d = 1 this is docs/scenario.md's factor 1 / (1 + K k_omega / a_d); for a_d != 1 the
 // denominator has a_d^2, which the a_d = 2 case checks (the two differ there by 0.7 %,
 // more than the tolerance). With the scenario's gains the transient decays as
 // exp(-(K + Gamma_omega k_omega) t / 2) = exp(-72 t), so it is gone at t = 1.
