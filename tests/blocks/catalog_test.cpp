@@ -131,10 +131,17 @@ void expect_ports_match(const BlockType& type, const std::vector<PortDoc>& docs,
   for (; k < ports.size(); ++k) ADD_FAILURE() << kind << " '" << ports[k].name << "' undocumented";
 }
 
+// Inport and Outport (category "subsystem") are registered for their documentation; the
+// loader makes them ports of the builder, not blocks (Registry::make refuses them).
+bool is_subsystem_port(const BlockType& type) {
+  return type.category == "subsystem";
+}
+
 TEST(BlockCatalog, EveryTypeHasTypicalParametersHere) {
   const auto typical = typical_parameters();
   std::set<std::string> registered;
   for (const BlockType* type : Registry::global().all()) {
+    if (is_subsystem_port(*type)) continue;
     registered.insert(type->name);
     EXPECT_TRUE(typical.count(type->name)) << "add typical parameters for " << type->name;
   }
@@ -147,6 +154,7 @@ TEST(BlockCatalog, EveryTypeIsDocumented) {
                                             "control", "marine", "neural"};
   for (const BlockType* type : Registry::global().all()) {
     SCOPED_TRACE(type->name);
+    if (is_subsystem_port(*type)) continue;  // SubsystemPortsAreDocumentedAndNotMade
     EXPECT_TRUE(categories.count(type->category)) << type->category;
     EXPECT_FALSE(type->summary.empty());
     EXPECT_TRUE(static_cast<bool>(type->make));
@@ -161,6 +169,28 @@ TEST(BlockCatalog, EveryTypeIsDocumented) {
     for (const auto& port : type->inputs) EXPECT_FALSE(port.width.empty()) << port.name;
     for (const auto& port : type->outputs) EXPECT_FALSE(port.width.empty()) << port.name;
   }
+}
+
+TEST(BlockCatalog, SubsystemPortsAreDocumentedAndNotMade) {
+  const BlockType* inport = Registry::global().find("Inport");
+  const BlockType* outport = Registry::global().find("Outport");
+  ASSERT_NE(inport, nullptr);
+  ASSERT_NE(outport, nullptr);
+  for (const BlockType* type : {inport, outport}) {
+    SCOPED_TRACE(type->name);
+    EXPECT_EQ(type->category, "subsystem");
+    ASSERT_EQ(type->params.size(), 1u);
+    EXPECT_EQ(type->params[0].name, "width");
+    EXPECT_EQ(type->params[0].default_value, "1");
+    EXPECT_DIAGRAM_ERROR(make_block(type->name, Json::object()), "only the diagram loader");
+  }
+  // An Inport is a source inside its file (one output y), an Outport a destination (u).
+  ASSERT_TRUE(inport->inputs.empty());
+  ASSERT_EQ(inport->outputs.size(), 1u);
+  EXPECT_EQ(inport->outputs[0].name, "y");
+  ASSERT_TRUE(outport->outputs.empty());
+  ASSERT_EQ(outport->inputs.size(), 1u);
+  EXPECT_EQ(outport->inputs[0].name, "u");
 }
 
 TEST(BlockCatalog, DocumentedPortsAreTheDeclaredOnes) {
