@@ -1,9 +1,10 @@
 #include "framework/io/csv_table.hpp"
 
 #include <charconv>
-#include <fstream>
+#include <sstream>
 
 #include "framework/engine/error.hpp"
+#include "framework/io/user_files.hpp"
 
 namespace flotilla {
 
@@ -36,8 +37,8 @@ CsvTable table_of(const MemorySink& sink) {
 }
 
 CsvTable read_csv_table(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error("cannot read '" + path + "'");
+  // A regular file of at most 64 MiB (a FIFO or a device path is refused, never read).
+  std::istringstream in(read_regular_file(path, "CSV file"));
   CsvTable table;
   std::string line;
   if (!std::getline(in, line)) throw Error(path + ": empty file, expected a header row");

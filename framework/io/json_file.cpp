@@ -1,10 +1,11 @@
 #include "framework/io/json_file.hpp"
 
 #include <algorithm>
-#include <fstream>
-#include <sstream>
+#include <map>
+#include <vector>
 
 #include "framework/engine/error.hpp"
+#include "framework/io/user_files.hpp"
 
 namespace flotilla {
 
@@ -66,20 +67,87 @@ std::string syntax_error_position(const std::string& text, std::size_t byte) {
   return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
+// "line L, column C" of the byte at `offset` (both counted from 1).
+std::string line_column(const std::string& text, std::size_t offset) {
+  return syntax_error_position(text, offset + 1);
+}
+
+// One open object or array while duplicate keys are looked for: an object's keys so far
+// (with their offsets) and its current key, an array's current index.
+struct OpenValue {
+  bool object = false;
+  std::size_t index = 0;
+  std::string key;
+  std::map<std::string, std::size_t> keys;
+};
+
+// The JSON pointer of the innermost open value (RFC 6901: '~' as "~0", '/' as "~1").
+std::string pointer_of(const std::vector<OpenValue>& open) {
+  std::string pointer;
+  for (std::size_t i = 0; i + 1 < open.size(); ++i) {
+    if (!open[i].object) {
+      pointer += "/" + std::to_string(open[i].index);
+      continue;
+    }
+    pointer += "/";
+    for (char c : open[i].key) pointer += c == '~' ? "~0" : c == '/' ? "~1" : std::string(1, c);
+  }
+  return pointer;
+}
+
+// nlohmann keeps the last of two equal keys of an object; a file that says a thing twice
+// is refused instead, at the object's pointer with the line and column of both. `text` is
+// valid JSON (it has been parsed), so a light scan suffices: the strings, brackets, commas.
+void check_duplicate_keys(const std::string& text, const std::string& file) {
+  std::vector<OpenValue> open;
+  bool expect_key = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (c == '{' || c == '[') {
+      open.push_back(OpenValue{c == '{', 0, "", {}});
+      expect_key = c == '{';
+    } else if (c == '}' || c == ']') {
+      if (!open.empty()) open.pop_back();
+      expect_key = false;
+    } else if (c == ',') {
+      if (open.empty()) continue;
+      if (open.back().object)
+        expect_key = true;
+      else
+        ++open.back().index;
+    } else if (c == '"') {
+      const std::size_t start = i;
+      bool escaped = false;
+      for (++i; i < text.size() && (escaped || text[i] != '"'); ++i)
+        escaped = !escaped && text[i] == '\\';
+      if (!expect_key || open.empty()) continue;
+      expect_key = false;
+      const std::string raw = text.substr(start, i - start + 1);
+      const std::string key = raw.find('\\') == std::string::npos
+                                  ? raw.substr(1, raw.size() - 2)
+                                  : Json::parse(raw).get<std::string>();
+      auto [it, fresh] = open.back().keys.emplace(key, start);
+      if (!fresh)
+        throw DiagramError(SourceLocation{file, pointer_of(open)},
+                           line_column(text, start) + ": duplicate key " + quoted_for_message(key) +
+                               " (first at " + line_column(text, it->second) +
+                               "); a key may appear once in an object");
+      open.back().key = key;
+    }
+  }
+}
+
 }  // namespace
 
-Json read_json_file(const std::string& path) {
+Json read_json_file(const std::string& path, const std::string& what) {
   const SourceLocation file{path, ""};
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DiagramError(file, "cannot open the file (does it exist?)");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
+  const std::string text = read_regular_file(path, what);
   if (nesting_depth(text) > kMaxNesting)
     throw DiagramError(
         file, "arrays and objects nested deeper than " + std::to_string(kMaxNesting) + " levels");
+  Json parsed;
   try {
-    return Json::parse(text);
+    parsed = Json::parse(text);
   } catch (const Json::out_of_range& e) {
     const std::string what = e.what();
     throw DiagramError(
@@ -90,19 +158,24 @@ Json read_json_file(const std::string& path) {
     throw DiagramError(file,
                        "not valid JSON: " + syntax_error_position(text, e.byte) + ": " + what);
   }
+  check_duplicate_keys(text, path);
+  return parsed;
 }
 
 Json parse_command_line_value(const std::string& text) {
   if (nesting_depth(text) > kMaxNesting)
     throw DiagramError("'" + text.substr(0, 40) + "...': nested deeper than " +
                        std::to_string(kMaxNesting) + " levels");
+  Json parsed;
   try {
-    return Json::parse(text);
+    parsed = Json::parse(text);
   } catch (const Json::out_of_range& e) {
     throw DiagramError("'" + text + "': a number does not fit a double");
   } catch (const Json::parse_error&) {
     return Json("=" + text);
   }
+  check_duplicate_keys(text, "'" + text + "'");
+  return parsed;
 }
 
 }  // namespace flotilla

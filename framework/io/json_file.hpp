@@ -1,16 +1,18 @@
 #pragma once
 // Reading JSON: diagram files and the files they include ({"$include"}), and values given
-// on the command line. Documents nested deeper than a fixed limit are refused before
-// parsing, so that no input can exhaust the stack; errors give the file, line and column.
+// on the command line. Only regular files of at most 64 MiB are read (user_files.hpp).
+// Documents nested deeper than a fixed limit are refused before parsing, so that no input
+// can exhaust the stack; an object with a key given twice is refused (nlohmann would keep
+// the last); errors give the file, line and column.
 #include <string>
 
 #include "framework/engine/params.hpp"
 
 namespace flotilla {
 
-// Reads and parses a JSON file (nesting limited); DiagramError located at the file, with
-// line and column in the message.
-Json read_json_file(const std::string& path);
+// Reads and parses a JSON file (nesting limited, no duplicate keys); DiagramError located at
+// the file, with line and column in the message. `what` names the file's role ("diagram").
+Json read_json_file(const std::string& path, const std::string& what = "JSON file");
 
 // Parses a command-line value: JSON if it parses ("3", "[1,2]"), else an expression ("2*pi").
 Json parse_command_line_value(const std::string& text);

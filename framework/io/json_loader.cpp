@@ -26,7 +26,7 @@ using Kind = LocalBlock::Kind;
 Json read_diagram_file(const std::string& file, const SourceLocation* included_at = nullptr) {
   Json root;
   try {
-    root = read_json_file(file);
+    root = read_json_file(file, included_at == nullptr ? "diagram" : "subsystem file");
   } catch (const DiagramError& e) {
     if (included_at == nullptr) throw;
     throw DiagramError(*included_at / "/subsystem", e.what());
@@ -273,6 +273,10 @@ class Loader {
       if (column.empty() || column.find_first_of(",\"\n\r") != std::string::npos)
         throw DiagramError(
             at, "a column name must be non-empty, without commas, quotes or line breaks");
+      if (column == "time")
+        throw DiagramError(at,
+                           "the column 'time' is implied (signals.csv starts with it); "
+                           "name this column otherwise");
       top.log.emplace_back(column, resolve_log_reference(locals, ref.get<std::string>(), at));
     }
   }

@@ -278,7 +278,7 @@ std::string sweep_value_text(const Json& v) {
 }
 
 SweepSpec load_sweep(const std::string& path) {
-  const Json root = read_json_file(path);
+  const Json root = read_json_file(path, "sweep file");
   return SweepParser(path).parse(root);
 }
 
