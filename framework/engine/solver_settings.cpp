@@ -76,6 +76,12 @@ void validate(const SolverSettings& s) {
   if (s.method == Method::kRk4 && s.linear_solver != LinearSolver::kAutomatic &&
       s.linear_solver != LinearSolver::kNone)
     fail("linear_solver", "must be auto or none with rk4, which is explicit");
+  // A step so small that the horizon takes more steps than a run could ever make (and more
+  // than a step counter holds) is refused rather than "completed" with one step per interval.
+  if (s.method == Method::kRk4 && (s.final_time - s.start_time) / s.rk4_step > kMaxRk4Steps)
+    fail("rk4_step", "gives " + format_number((s.final_time - s.start_time) / s.rk4_step) +
+                         " steps over the horizon [t_start, t_final], more than the limit of " +
+                         format_number(kMaxRk4Steps) + "; take a larger step");
 }
 
 SolverSettings solver_settings_from(const Params& p) {

@@ -53,6 +53,10 @@ class SolverSettingError : public DiagramError {
   std::string key_;
 };
 
+// The most rk4 steps a run may take over [t_start, t_final]: (t_final - t_start) / rk4_step
+// above this is refused (a smaller step would take days, or overflow the step count).
+inline constexpr double kMaxRk4Steps = 1e9;
+
 // Throws SolverSettingError when a value is out of range (non-positive tolerance, ...).
 void validate(const SolverSettings& settings);
 

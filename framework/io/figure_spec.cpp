@@ -3,6 +3,7 @@
 #include <set>
 
 #include "framework/engine/error.hpp"
+#include "framework/io/user_files.hpp"
 
 namespace flotilla {
 
@@ -46,11 +47,8 @@ void validate_figures(const Json& figures, const SourceLocation& where) {
       allow(fig, fat, {"name", "title", "size", "layout", "panels", "description"}, "a figure");
       require_string(fig, "name", fat);
       const std::string name = fig["name"].get<std::string>();
-      if (name.empty() || name.find_first_not_of(
-                              "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-") !=
-                              std::string::npos)
-        throw DiagramError(fat / "/name",
-                           "expected letters, digits, '_' or '-' (it names the file)");
+      // It names the files figures/<name>.png and .gp.
+      check_path_name(name, "the figure", fat / "/name");
       if (!names.insert(name).second)
         throw DiagramError(fat / "/name", "duplicate figure '" + name + "'");
       for (const char* key : {"size", "layout"})

@@ -3,9 +3,12 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "framework/engine/error.hpp"
+#include "framework/io/json_file.hpp"
+#include "framework/io/user_files.hpp"
 #include "framework/studies/figures.hpp"
 #include "framework/studies/run_directory.hpp"
 
@@ -85,6 +88,17 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
   if (request.choices.size() < 2)
     throw DiagramError("compare: --variant " + request.variant +
                        "=a,b needs at least two choices to compare");
+  // Each choice names its folder DIR/<choice>/: one rule for such names, and no choice twice
+  // (two runs into one folder).
+  const SourceLocation option{"", "--variant " + request.variant};
+  std::set<std::string> seen;
+  for (const auto& choice : request.choices) {
+    check_path_name(choice, "the variant choice", option);
+    if (!seen.insert(choice).second)
+      throw DiagramError(option, "the choice '" + choice +
+                                     "' is given twice (each choice is run once, into "
+                                     "DIR/<choice>/)");
+  }
   // Load every choice first, so that an unknown variant or choice fails before any run.
   std::vector<LoadedDiagram> diagrams;
   for (const auto& choice : request.choices) {
@@ -118,8 +132,8 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
       continue;
     }
     if (!d.metrics.empty()) {
-      std::ifstream in(fs::path(dir) / "metrics.json");
-      result.metrics[choice] = Json::parse(in);
+      result.metrics[choice] =
+          read_json_file((fs::path(dir) / "metrics.json").string(), "metrics file");
       summary[choice] = result.metrics[choice];
     }
   }
