@@ -101,7 +101,7 @@ TEST_F(CliExitCodes, ZeroOutputInterval) {
 
 TEST_F(CliExitCodes, MissingDiagramFile) {
   const std::string missing = dir_.file("no_such_diagram.json");
-  EXPECT_TRUE(FlotillaError(run(missing), {missing, "cannot open the file"}));
+  EXPECT_TRUE(FlotillaError(run(missing), {missing, "does not exist"}));
 }
 
 TEST_F(CliExitCodes, LogEntryNamingAnUnknownSignal) {

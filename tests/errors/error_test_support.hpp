@@ -136,13 +136,18 @@ inline std::string shell_quote(const std::string& s) {
 }
 
 // Runs the flotilla executable with `args`, in `dir`, capturing its output in files there.
-inline CommandResult run_flotilla(const std::vector<std::string>& args, const TempDir& dir) {
+// With `timeout_seconds` > 0 it runs under timeout(1): a run that would block (reading a
+// FIFO) is killed and ends with exit code 124 instead of hanging the test.
+inline CommandResult run_flotilla(const std::vector<std::string>& args, const TempDir& dir,
+                                  int timeout_seconds = 0) {
   static std::atomic<int> counter{0};
   const std::string id = std::to_string(counter++);
   const fs::path out = dir.path() / ("stdout-" + id + ".txt");
   const fs::path err = dir.path() / ("stderr-" + id + ".txt");
   std::string command =
-      "cd " + shell_quote(dir.path().string()) + " && exec " + shell_quote(FLOTILLA_BINARY);
+      "cd " + shell_quote(dir.path().string()) + " && exec " +
+      (timeout_seconds > 0 ? "timeout -s KILL " + std::to_string(timeout_seconds) + " " : "") +
+      shell_quote(FLOTILLA_BINARY);
   for (const auto& a : args) command += " " + shell_quote(a);
   command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
   const int status = std::system(command.c_str());

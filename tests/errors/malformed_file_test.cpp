@@ -107,7 +107,7 @@ TEST(ErrorsFile, ParamsNotAnObject) {
 
 TEST(ErrorsFile, MissingFileIsNamed) {
   const auto path = bad("file/no_such_diagram.json");
-  EXPECT_TRUE(Mentions(load_error(path), {path, "cannot open"}));
+  EXPECT_TRUE(Mentions(load_error(path), {path, "does not exist"}));
 }
 
 }  // namespace

@@ -7,8 +7,8 @@ namespace {
 
 TEST(ErrorsSubsystems, MissingFileNamesTheInstanceAndTheFile) {
   const auto path = bad("subsystems/missing_file.json");
-  EXPECT_TRUE(Mentions(load_error(path), {path, "/blocks/0/subsystem: ", "no_such_plant.json",
-                                          "cannot open the file"}));
+  EXPECT_TRUE(Mentions(load_error(path),
+                       {path, "/blocks/0/subsystem: ", "no_such_plant.json", "does not exist"}));
 }
 
 TEST(ErrorsSubsystems, SubsystemThatIsNotJson) {
