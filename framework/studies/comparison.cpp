@@ -33,6 +33,20 @@ void write_text(const std::string& path, const std::string& text) {
   if (!out) throw Error("cannot write '" + path + "'");
 }
 
+// Each choice names its folder DIR/<choice>/: one rule for such names (no "../x", "/x", "."
+// or "a/b"), and no choice twice (two runs into one folder).
+void check_choices(const ComparisonRequest& request) {
+  const SourceLocation option{"", "--variant " + request.variant};
+  std::set<std::string> seen;
+  for (const auto& choice : request.choices) {
+    check_path_name(choice, "the variant choice", option);
+    if (!seen.insert(choice).second)
+      throw DiagramError(option, "the choice '" + choice +
+                                     "' is given twice (each choice is run once, into "
+                                     "DIR/<choice>/)");
+  }
+}
+
 }  // namespace
 
 std::string comparison_table(const std::vector<MetricSpec>& specs,
@@ -88,17 +102,7 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
   if (request.choices.size() < 2)
     throw DiagramError("compare: --variant " + request.variant +
                        "=a,b needs at least two choices to compare");
-  // Each choice names its folder DIR/<choice>/: one rule for such names, and no choice twice
-  // (two runs into one folder).
-  const SourceLocation option{"", "--variant " + request.variant};
-  std::set<std::string> seen;
-  for (const auto& choice : request.choices) {
-    check_path_name(choice, "the variant choice", option);
-    if (!seen.insert(choice).second)
-      throw DiagramError(option, "the choice '" + choice +
-                                     "' is given twice (each choice is run once, into "
-                                     "DIR/<choice>/)");
-  }
+  check_choices(request);
   // Load every choice first, so that an unknown variant or choice fails before any run.
   std::vector<LoadedDiagram> diagrams;
   for (const auto& choice : request.choices) {
