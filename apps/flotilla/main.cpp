@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <new>
 
 #include "apps/flotilla/options.hpp"
 #include "apps/flotilla/progress.hpp"
@@ -24,19 +25,20 @@ extern "C" void on_signal(int) {
 }
 
 int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
-                const std::string& out_dir) {
+                const flotilla::RunLimits& limits, const std::string& out_dir) {
   flotilla::LoadedDiagram diagram = flotilla::load_diagram(d.diagram, d.load_options());
   flotilla::SolverSettings settings = diagram.solver;
   s.apply(settings);
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
+  flotilla::check_run_limits(diagram, settings, limits, flotilla::command_line_option);
   flotilla::RunResult result;
   {
     flotilla::cli::ProgressBar bar(settings.start_time, settings.final_time);  // ends its line
     flotilla::RunOptions options;
     options.progress = [&](double t) { bar.update(t); };
     options.interrupt = &g_interrupted;
-    result = flotilla::run_to_directory(diagram, settings, out_dir, options);
+    result = flotilla::run_to_directory(diagram, settings, out_dir, options, limits);
   }
   const auto& st = result.stats;
   std::cout.precision(10);
@@ -53,8 +55,9 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
 }
 
 int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
-                    const std::string& out_dir, bool figures) {
+                    const flotilla::RunLimits& limits, const std::string& out_dir, bool figures) {
   flotilla::ComparisonRequest request;
+  request.limits = limits;
   request.diagram = d.diagram;
   request.directory = out_dir;
   request.figures = figures;
@@ -158,14 +161,17 @@ int main(int argc, char** argv) {
 
   flotilla::cli::DiagramOptions run_diagram;
   flotilla::cli::SolverOptions run_solver;
+  flotilla::cli::LimitOptions run_limits;
   std::string out_dir = "out/run";
   auto* run = app.add_subcommand("run", "run a diagram: writes DIR/signals.csv and DIR/run.json");
   run_diagram.add_to(*run);
   run_solver.add_to(*run);
+  run_limits.add_to(*run);
   run->add_option("--out", out_dir, "output directory")->capture_default_str();
 
   flotilla::cli::DiagramOptions compare_diagram;
   flotilla::cli::SolverOptions compare_solver;
+  flotilla::cli::LimitOptions compare_limits;
   std::string compare_dir = "out/compare";
   bool no_figures = false;
   auto* compare = app.add_subcommand(
@@ -174,6 +180,7 @@ int main(int argc, char** argv) {
       "DIR/<choice>/, DIR/comparison.md, DIR/figures/");
   compare_diagram.add_to(*compare);
   compare_solver.add_to(*compare);
+  compare_limits.add_to(*compare);
   compare->add_option("--out", compare_dir, "output directory")->capture_default_str();
   compare->add_flag("--no-figures", no_figures, "skip the figures (gnuplot)");
 
@@ -213,8 +220,10 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*run) return run_command(run_diagram, run_solver, out_dir);
-    if (*compare) return compare_command(compare_diagram, compare_solver, compare_dir, !no_figures);
+    if (*run) return run_command(run_diagram, run_solver, run_limits.limits, out_dir);
+    if (*compare)
+      return compare_command(compare_diagram, compare_solver, compare_limits.limits, compare_dir,
+                             !no_figures);
     if (*check) {
       const auto diagram =
           flotilla::load_diagram(check_diagram.diagram, check_diagram.load_options());
@@ -239,6 +248,11 @@ int main(int argc, char** argv) {
     }
   } catch (const flotilla::Error& e) {
     std::cerr << "flotilla: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    // What the limits (--max-blocks, --max-log-bytes, ...) did not foresee.
+    std::cerr << "flotilla: error: out of memory: the diagram or its run needs more memory than "
+                 "this machine gives (see the limits in docs/diagram-format.md)\n";
     return 2;
   } catch (const std::exception& e) {
     std::cerr << "flotilla: internal error: " << e.what() << "\n";

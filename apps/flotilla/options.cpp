@@ -24,10 +24,29 @@ void DiagramOptions::add_to(CLI::App& app) {
   app.add_option("--param", parameters,
                  "set a diagram parameter: name=value, value JSON or an expression (repeatable)")
       ->type_name("NAME=VALUE");
+  app.add_option("--max-blocks", max_blocks,
+                 "refuse a diagram that expands to more blocks than this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+}
+
+void LimitOptions::add_to(CLI::App& app) {
+  app.add_option("--max-hits", limits.max_hits,
+                 "refuse a run of more discrete sample hits than this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-rows", limits.max_rows, "refuse a run that logs more rows than this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--max-log-bytes", limits.max_log_bytes,
+                 "refuse a run whose log (CSV) would be larger than this")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
 }
 
 LoadOptions DiagramOptions::load_options() const {
   LoadOptions o;
+  o.max_blocks = max_blocks;
   for (const auto& v : variants) {
     auto [name, choice] = split_assignment(v, "--variant");
     if (!o.variants.emplace(name, choice).second)

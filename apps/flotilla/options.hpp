@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/engine/run_limits.hpp"
 #include "framework/engine/solver_overrides.hpp"
 #include "framework/engine/solver_settings.hpp"
 #include "framework/io/json_loader.hpp"
@@ -18,9 +19,18 @@ struct DiagramOptions {
   std::string diagram;
   std::vector<std::string> variants;    // name=choice
   std::vector<std::string> parameters;  // name=value
+  std::int64_t max_blocks = kDefaultMaxBlocks;
 
   void add_to(CLI::App& app);
   LoadOptions load_options() const;  // throws DiagramError for a malformed k=v
+};
+
+// --max-hits, --max-rows, --max-log-bytes: the limits of `run`, `compare` and `sweep`
+// (framework/engine/run_limits.hpp).
+struct LimitOptions {
+  RunLimits limits;
+
+  void add_to(CLI::App& app);
 };
 
 // --solver, --rtol, ...: the solver overrides of `run` and `compare`.

@@ -1,6 +1,7 @@
 #pragma once
 // `flotilla sweep SWEEP.json --out DIR`: every case of a sweep file (docs/sweeps.md), on
 // one process or across the ranks of `mpirun -n K`.
+#include <cstdint>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,8 @@ struct SweepOptions {
   std::optional<double> t_final;  // overrides the sweep file's (and the diagram's) horizon
   std::optional<int> seeds;       // overrides the number of seeds
   bool quiet = false;
+  double max_hits = 0, max_rows = 0, max_log_bytes = 0;  // 0: the defaults (run_limits.hpp)
+  std::int64_t max_blocks = 0;                           // 0: kDefaultMaxBlocks
 
   void add_to(CLI::App& app);
 };

@@ -109,15 +109,28 @@ class Parser {
         return v;
     }
   }
-  // Recursion is bounded, so that no expression can exhaust the stack.
+  // Recursion is bounded, so that no expression can exhaust the stack: each expression
+  // nests at most kMaxDepth levels, and all the expressions being evaluated at once on
+  // this thread (one referencing a parameter whose expression references another, ...)
+  // at most kMaxExpressionNesting levels together.
   struct Depth {
     explicit Depth(Parser& p) : parser(p) {
-      if (++parser.depth_ > kMaxDepth) parser.fail("nested deeper than 100 levels");
+      // Checked before counting: a constructor that throws runs no destructor.
+      if (parser.depth_ >= kMaxDepth) parser.fail("nested deeper than 100 levels");
+      if (g_nesting >= kMaxExpressionNesting)
+        parser.fail("expressions nested deeper than " + std::to_string(kMaxExpressionNesting) +
+                    " levels together, counting those of the parameters they reference");
+      ++parser.depth_;
+      ++g_nesting;
     }
-    ~Depth() { --parser.depth_; }
+    ~Depth() {
+      --parser.depth_;
+      --g_nesting;
+    }
     Parser& parser;
   };
   static constexpr int kMaxDepth = 100;
+  static inline thread_local int g_nesting = 0;
 
   double unary() {
     Depth guard(*this);

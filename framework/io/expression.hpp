@@ -13,6 +13,12 @@
 
 namespace flotilla {
 
+// The nesting levels (parentheses, unary signs, powers) of all the expressions being
+// evaluated at once on one thread, counted together: an expression nests at most 100
+// levels, and one referencing a parameter defined by another expression adds that
+// expression's levels to its own. This bounds the stack the evaluation needs.
+inline constexpr int kMaxExpressionNesting = 2000;
+
 using NameLookup = std::function<Json(const std::string& name)>;
 
 // Evaluates `text` (without the leading '='). Throws DiagramError with a message

@@ -100,6 +100,10 @@ class Loader {
         if (f == canonical)
           throw DiagramError(SourceLocation{file, ""}, "the subsystem includes itself (through " +
                                                            join_or_none(stack_, " -> ") + ")");
+      if (stack_.size() >= kMaxSubsystemDepth)
+        throw DiagramError(SourceLocation{file, ""},
+                           "subsystems nested more than " + std::to_string(kMaxSubsystemDepth) +
+                               " files deep (the outermost: " + stack_.front() + ")");
       stack_.push_back(canonical);
       Scope scope(file, Scope::declarations(root, file), std::move(bound), std::move(overrides));
       if (!root.contains("blocks"))
@@ -206,6 +210,7 @@ class Loader {
     if (block_type == nullptr)
       throw DiagramError(at / "/type", Registry::global().unknown_type_message(type));
     const std::string full = here.prefix + name;
+    count_block(at, full);
     if (type == "Inport" || type == "Outport") {
       declare_port(*block_type, full, params, at, here.prefix, name);
       local.kind = type == "Inport" ? Kind::kInport : Kind::kOutport;
@@ -215,6 +220,16 @@ class Loader {
     // load_file locates them in this file.
     builder_.add(full, Registry::global().make(type, Params(params, at.pointer + "/params")), at,
                  type);
+  }
+
+  // Counts a block before it is made: the expansion of subsystem instances stops at the
+  // limit instead of growing without bound (10 levels of 10 instances are 10^10 blocks).
+  void count_block(const SourceLocation& at, const std::string& full) {
+    if (++blocks_ <= options_.max_blocks) return;
+    throw DiagramError(at,
+                       "the diagram expands to more than " + std::to_string(options_.max_blocks) +
+                           " blocks (block '" + full + "' is one too many); at most " +
+                           std::to_string(options_.max_blocks) + " (raise it with --max-blocks N)");
   }
 
   void declare_port(const BlockType& type, const std::string& full, const Json& params,
@@ -308,6 +323,7 @@ class Loader {
   const LoadOptions& options_;
   DiagramBuilder builder_;
   std::vector<std::string> stack_;  // the canonical paths of the files being loaded
+  std::int64_t blocks_ = 0;         // the blocks declared so far (count_block)
   VariantSelector variants_;
 };
 

@@ -2,6 +2,7 @@
 // What loading a diagram gives (LoadedDiagram: the built System, its solver settings, log,
 // variants, parameters, metrics and figures) and what it takes besides the file
 // (LoadOptions: the command line's variant choices and parameter values).
+#include <cstdint>
 #include <map>
 #include <string>
 #include <utility>
@@ -14,12 +15,22 @@
 
 namespace flotilla {
 
+// What a diagram may expand to, so that a file cannot make the loader run away: leaf blocks
+// (counted as the subsystem instances are expanded, refused before they are made) and
+// subsystem files nested one inside another. A formation of 20,000 vessels has about
+// 200,000 blocks.
+inline constexpr std::int64_t kDefaultMaxBlocks = 1'000'000;
+inline constexpr std::size_t kMaxSubsystemDepth = 100;
+
 struct LoadOptions {
   // Variant choices by variant name ("adaptation") or by path ("vessel1/adaptation");
   // these win over the file's defaults and the instances' bindings.
   std::map<std::string, std::string> variants;
   // Values for the top-level file's parameters.
   std::map<std::string, Json> parameters;
+  // The most blocks (leaf blocks, Inports and Outports) the expanded diagram may have
+  // (--max-blocks).
+  std::int64_t max_blocks = kDefaultMaxBlocks;
 };
 
 struct VariantInfo {

@@ -61,9 +61,20 @@ Json Scope::get(const std::string& name) {
 }
 
 Json Scope::evaluate(const std::string& name, const Json& raw, const SourceLocation& cycle_at) {
-  if (!in_progress_.insert(name).second)
+  if (in_progress_.count(name))
     throw DiagramError(cycle_at, "parameter '" + name + "' is defined in terms of itself");
+  if (chain_.size() >= kMaxParameterDepth)
+    throw DiagramError(
+        SourceLocation{file_, "/parameters/" + chain_.front()},
+        "parameter '" + chain_.front() + "' is defined through a chain of more than " +
+            std::to_string(kMaxParameterDepth) + " parameters ('" + chain_[0] + "' -> '" +
+            chain_[1] + "' -> ... -> '" + name + "'); at most " +
+            std::to_string(kMaxParameterDepth) + " may be evaluated one inside another");
+  in_progress_.insert(name);
+  chain_.push_back(name);
+  // Left as they were when the evaluation fails: the error ends the load.
   Json value = resolve(raw, "/parameters/" + name);
+  chain_.pop_back();
   in_progress_.erase(name);
   return cache_[name] = value;
 }
@@ -79,6 +90,24 @@ Json Scope::resolve(const Json& value, const std::string& pointer) {
       throw DiagramError(SourceLocation{file_, pointer}, e.what());
     }
   }
+  if (value.is_array() || value.is_object()) {
+    if (value_depth_ >= kMaxValueDepth)
+      throw DiagramError(
+          SourceLocation{file_, pointer},
+          "nested deeper than " + std::to_string(kMaxValueDepth) + " arrays and objects");
+    // Counted down again however resolve_nested leaves (a guard's destructor).
+    struct Nesting {
+      int& depth;
+      ~Nesting() { --depth; }
+    } nesting{++value_depth_};
+    return resolve_nested(value, pointer);
+  }
+  if (value.is_number_float() && !std::isfinite(value.get<double>()))
+    throw DiagramError(SourceLocation{file_, pointer}, "expected a finite number");
+  return value;
+}
+
+Json Scope::resolve_nested(const Json& value, const std::string& pointer) {
   if (value.is_array()) {
     Json out = Json::array();
     for (std::size_t i = 0; i < value.size(); ++i)
@@ -91,8 +120,6 @@ Json Scope::resolve(const Json& value, const std::string& pointer) {
     for (const auto& [k, v] : value.items()) out[k] = resolve(v, pointer + "/" + k);
     return out;
   }
-  if (value.is_number_float() && !std::isfinite(value.get<double>()))
-    throw DiagramError(SourceLocation{file_, pointer}, "expected a finite number");
   return value;
 }
 

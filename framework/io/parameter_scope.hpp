@@ -12,6 +12,12 @@
 
 namespace flotilla {
 
+// Bounds on the recursion of a Scope, so that no file can exhaust the stack: a parameter
+// evaluated while evaluating kMaxParameterDepth others (p0 = "=p1", p1 = "=p2", ...), and
+// a value nested in more than kMaxValueDepth arrays and objects, are refused.
+inline constexpr std::size_t kMaxParameterDepth = 1000;
+inline constexpr int kMaxValueDepth = 200;
+
 // The names root["parameters"] declares, in file order (none if it is not an object).
 std::vector<std::string> declared_parameter_names(const Json& root);
 
@@ -40,6 +46,8 @@ class Scope {
  private:
   // {"$include": "path"}: the JSON document at path (relative to this file), e.g. a
   // vessel model file; it is taken as data (no expressions are evaluated inside).
+  // resolve() of an array or an object: each element resolved.
+  Json resolve_nested(const Json& value, const std::string& pointer);
   Json include(const Json& value, const std::string& pointer);
   // Evaluates `raw` as the value of `name`, guarding against cycles.
   Json evaluate(const std::string& name, const Json& raw, const SourceLocation& cycle_at);
@@ -50,6 +58,8 @@ class Scope {
   std::map<std::string, Json> overrides_;
   std::map<std::string, Json> cache_;
   std::set<std::string> in_progress_;
+  std::vector<std::string> chain_;  // the parameters being evaluated, outermost first
+  int value_depth_ = 0;             // arrays and objects that resolve() is inside
 };
 
 }  // namespace flotilla

@@ -91,6 +91,9 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
     LoadOptions options = request.fixed;
     options.variants[request.variant] = choice;
     diagrams.push_back(load_diagram(request.diagram, options));
+    SolverSettings settings = diagrams.back().solver;
+    if (request.adjust_solver) request.adjust_solver(settings);
+    check_run_limits(diagrams.back(), settings, request.limits, command_line_option);
   }
   ComparisonResult result;
   std::map<std::string, std::string> logs;
@@ -106,7 +109,7 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
     const std::string dir = (fs::path(request.directory) / choice).string();
     const RunOptions options =
         request.run_options ? request.run_options(choice, settings) : RunOptions{};
-    const RunResult run = run_to_directory(d, settings, dir, options);
+    const RunResult run = run_to_directory(d, settings, dir, options, request.limits);
     result.runs[choice] = run;
     logs[choice] = (fs::path(dir) / "signals.csv").string();
     const auto& st = run.stats;

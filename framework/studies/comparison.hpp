@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/engine/run_limits.hpp"
 #include "framework/engine/simulator.hpp"
 #include "framework/io/json_loader.hpp"
 
@@ -22,6 +23,7 @@ struct ComparisonRequest {
   std::string directory;
   bool figures = true;
   std::function<RunOptions(const std::string& choice, const SolverSettings&)> run_options;
+  RunLimits limits;  // checked for every choice before any runs (run_directory.hpp)
 };
 
 struct ComparisonResult {
@@ -32,7 +34,8 @@ struct ComparisonResult {
   bool all_completed = true;
 };
 
-// Throws DiagramError for an unknown variant or choice (before running anything), and
+// Throws DiagramError for an unknown variant or choice or a run beyond the limits (before
+// running anything), and
 // Error when figures cannot be drawn; a failed run is reported in the result.
 ComparisonResult run_comparison(const ComparisonRequest& request);
 

@@ -1,5 +1,6 @@
 #include "framework/studies/run_directory.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <optional>
 
@@ -13,8 +14,32 @@ namespace flotilla {
 
 namespace fs = std::filesystem;
 
+std::string command_line_option(const std::string& key) {
+  std::string flag = "--" + key;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  return flag;
+}
+
+void check_run_limits(const LoadedDiagram& diagram, const SolverSettings& settings,
+                      const RunLimits& limits, const OverrideSource& overridden) {
+  const std::vector<LogColumn> columns = resolve_log(diagram.system, diagram.log);
+  try {
+    check_run_limits(diagram.system, settings, columns.size(), limits);
+  } catch (const SolverSettingError& e) {
+    const std::string& key = e.key();
+    if (key.empty()) throw DiagramError(SourceLocation{diagram.file, ""}, e.message());
+    if (key == "log") throw DiagramError(SourceLocation{diagram.file, "/log"}, e.message());
+    const bool own = key == "t_final" ? settings.final_time == diagram.solver.final_time
+                                      : settings.output_interval == diagram.solver.output_interval;
+    if (own) throw DiagramError(SourceLocation{diagram.file, "/solver/" + key}, e.message());
+    throw DiagramError(SourceLocation{diagram.file, ""}, overridden(key) + " " + e.message());
+  }
+}
+
 RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& settings,
-                           const std::string& directory, const RunOptions& options) {
+                           const std::string& directory, const RunOptions& options,
+                           const RunLimits& limits) {
+  check_run_limits(diagram, settings, limits, command_line_option);
   std::error_code ec;
   fs::create_directories(directory, ec);
   if (ec) throw Error("cannot create output directory '" + directory + "': " + ec.message());

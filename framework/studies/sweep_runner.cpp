@@ -10,6 +10,7 @@
 #include "framework/engine/simulator.hpp"
 #include "framework/io/csv_table.hpp"
 #include "framework/studies/metrics.hpp"
+#include "framework/studies/run_directory.hpp"
 
 namespace flotilla {
 
@@ -76,10 +77,13 @@ CaseResult case_result_from_json(const Json& j) {
   return r;
 }
 
-SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case) : spec_(spec) {
+SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case,
+                         const RunLimits& limits, std::int64_t max_blocks)
+    : spec_(spec), limits_(limits), max_blocks_(max_blocks) {
   // The diagram with the first case's variants and its own parameter values: what is
   // wrong here is wrong for every case (a case's own values may fail on their own).
   LoadOptions defaults;
+  defaults.max_blocks = max_blocks_;
   for (const auto& [name, choice] : first_case.variants) defaults.variants[name] = choice;
   LoadedDiagram d;
   try {
@@ -113,6 +117,12 @@ SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case) : s
   } catch (const DiagramError& e) {
     throw DiagramError(spec.file + ": /solver: " + e.what());
   }
+  try {
+    check_run_limits(d, settings, limits_,
+                     [this](const std::string& k) { return sweep_setting(k); });
+  } catch (const DiagramError& e) {
+    throw DiagramError(spec.file + ": the diagram " + spec.diagram + ": " + e.what());
+  }
   // Every choice of the sweep's variants exists (a typo is the sweep's error, not a failed
   // case per choice). Variants inactive with the first case's choices are checked as their
   // cases load.
@@ -134,8 +144,14 @@ SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case) : s
   // time) still run.
 }
 
+std::string SweepRunner::sweep_setting(const std::string& key) const {
+  return "the sweep's " + key + " (" + spec_.file + ": /solver/" + key +
+         (key == "t_final" ? " or --t-final)" : ")");
+}
+
 LoadOptions SweepRunner::options_for(const SweepCase& c) const {
   LoadOptions o;
+  o.max_blocks = max_blocks_;
   for (const auto& [name, choice] : c.variants) o.variants[name] = choice;
   for (const auto& [name, value] : c.parameters) o.parameters[name] = value;
   if (c.seed) o.parameters[spec_.seed_parameter] = Json(*c.seed);
@@ -156,6 +172,7 @@ LoadedDiagram& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh)
       reference = load_diagram(spec_.diagram, options_for(first));
     } catch (const DiagramError&) {
       LoadOptions defaults;
+      defaults.max_blocks = max_blocks_;
       for (const auto& [name, choice] : c.variants) defaults.variants[name] = choice;
       reference = load_diagram(spec_.diagram, defaults);
     }
@@ -178,6 +195,8 @@ CaseResult SweepRunner::run(const SweepCase& c) {
     LoadedDiagram& d = built_for(c, load_diagram(spec_.diagram, options_for(c)));
     SolverSettings settings = d.solver;
     apply(spec_.solver, settings);
+    check_run_limits(d, settings, limits_,
+                     [this](const std::string& k) { return sweep_setting(k); });
     Simulator sim(d.system, settings);
     MemorySink sink;
     const RunResult run = sim.run(resolve_log(d.system, d.log), sink);

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "framework/engine/run_limits.hpp"
 #include "framework/engine/run_stats.hpp"
 #include "framework/io/json_loader.hpp"
 #include "framework/studies/sweep_spec.hpp"
@@ -34,8 +35,10 @@ class SweepRunner {
  public:
   // Checks the sweep against the diagram (with the first case's variant choices and its
   // own parameter values): its variants, choices, parameters and metrics exist. Throws
-  // DiagramError if not.
-  SweepRunner(const SweepSpec& spec, const SweepCase& first_case);
+  // DiagramError if not, or if its run would exceed `limits` (a case whose own values
+  // exceed them fails). `max_blocks`: LoadOptions::max_blocks of every case.
+  SweepRunner(const SweepSpec& spec, const SweepCase& first_case, const RunLimits& limits = {},
+              std::int64_t max_blocks = kDefaultMaxBlocks);
 
   // Runs one case. Never throws for a case's own failure (a solver failure, parameters
   // that change the structure, a metric that cannot be computed): the result says why.
@@ -45,7 +48,12 @@ class SweepRunner {
   LoadOptions options_for(const SweepCase& c) const;
   LoadedDiagram& built_for(const SweepCase& c, LoadedDiagram&& fresh);
 
+  // How a setting of the sweep's "solver" (or --t-final) is named in messages.
+  std::string sweep_setting(const std::string& key) const;
+
   const SweepSpec& spec_;
+  RunLimits limits_;
+  std::int64_t max_blocks_;
   std::map<std::string, LoadedDiagram> built_;  // by the case's variant choices
 };
 
