@@ -51,14 +51,8 @@ void check_rates(const System& system, const SolverSettings& s, double max_hits)
   double hits = 0.0;
   int densest = -1;
   for (std::size_t r = 0; r < rates.size(); ++r) {
-    const int index = static_cast<int>(r);
-    if (rates[r].period < kTimeResolution * time_scale(s))
-      throw SolverSettingError(
-          "", block_of_rate(system, index) + ": sample time " + format_number(rates[r].period) +
-                  " is below the resolution of time over " + horizon(s) + " (at least " +
-                  format_number(kTimeResolution * time_scale(s)) + ")");
     hits += rate_hits(rates[r], s);
-    if (densest < 0 || rates[r].period < rates[densest].period) densest = index;
+    if (densest < 0 || rates[r].period < rates[densest].period) densest = static_cast<int>(r);
   }
   if (hits > max_hits)
     throw SolverSettingError("", block_of_rate(system, densest) + ": sample time " +
@@ -66,6 +60,24 @@ void check_rates(const System& system, const SolverSettings& s, double max_hits)
                                      count_text(hits) + " sample hits over " + horizon(s) +
                                      " (all rates); at most " + count_text(max_hits) +
                                      " (--max-hits)");
+}
+
+// Periods and the output interval that time cannot resolve over the horizon (checked
+// after the counts, which name a tiny period more usefully when they are exceeded).
+void check_resolution(const System& system, const SolverSettings& s) {
+  const double resolution = kTimeResolution * time_scale(s);
+  const auto& rates = system.sample_times();
+  for (std::size_t r = 0; r < rates.size(); ++r)
+    if (rates[r].period < resolution)
+      throw SolverSettingError("", block_of_rate(system, static_cast<int>(r)) + ": sample time " +
+                                       format_number(rates[r].period) +
+                                       " is below the resolution of time over " + horizon(s) +
+                                       " (at least " + format_number(resolution) + ")");
+  if (s.output_interval < resolution)
+    throw SolverSettingError("output_interval", format_number(s.output_interval) +
+                                                    " is below the resolution of time over " +
+                                                    horizon(s) + " (at least " +
+                                                    format_number(resolution) + ")");
 }
 
 // Rows and bytes grow with the horizon over the interval: the one to blame is a smaller
@@ -91,12 +103,6 @@ RunEstimate estimate_run(const System& system, const SolverSettings& s,
 
 void check_run_limits(const System& system, const SolverSettings& s, std::size_t logged_columns,
                       const RunLimits& limits) {
-  if (s.output_interval < kTimeResolution * time_scale(s))
-    throw SolverSettingError(
-        "output_interval",
-        format_number(s.output_interval) + " is below the resolution of time over " + horizon(s) +
-            " (at least " + format_number(kTimeResolution * time_scale(s)) + ")");
-  check_rates(system, s, limits.max_hits);
   const RunEstimate e = estimate_run(system, s, logged_columns);
   if (e.rows > limits.max_rows) {
     const std::string key = rows_key(s);
@@ -115,6 +121,8 @@ void check_run_limits(const System& system, const SolverSettings& s, std::size_t
                                       " bytes of log; at most " + count_text(limits.max_log_bytes) +
                                       " (--max-log-bytes)");
   }
+  check_rates(system, s, limits.max_hits);
+  check_resolution(system, s);
 }
 
 }  // namespace flotilla

@@ -17,8 +17,8 @@ namespace flotilla {
 
 // What a diagram may expand to, so that a file cannot make the loader run away: leaf blocks
 // (counted as the subsystem instances are expanded, refused before they are made) and
-// subsystem files nested one inside another. A formation of 20,000 vessels has about
-// 200,000 blocks.
+// subsystem files nested one inside another. A formation of 20,000 vessels has 340,005
+// leaf blocks.
 inline constexpr std::int64_t kDefaultMaxBlocks = 1'000'000;
 inline constexpr std::size_t kMaxSubsystemDepth = 100;
 
