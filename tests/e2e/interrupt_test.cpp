@@ -13,10 +13,12 @@ namespace {
 
 TEST(Interrupt, SigintKeepsTheLogAndRecordsTheStatus) {
   const std::string dir = temp_dir("interrupt");
-  // Van der Pol over 10^7 s takes far longer than the one second before SIGINT.
+  // Van der Pol over 10^7 s takes far longer than the one second before SIGINT (its 10^9
+  // output rows are beyond the default limits, raised here: the run is never finished).
   const std::string cmd = "cd '" + source_dir() + "' && timeout --preserve-status -s INT 1 '" +
                           flotilla_binary() +
-                          "' run diagrams/examples/van_der_pol_stiff.json --t-final 1e7 --out '" +
+                          "' run diagrams/examples/van_der_pol_stiff.json --t-final 1e7 --max-rows "
+                          "1e10 --max-log-bytes 1e12 --out '" +
                           dir + "' > '" + dir + "/out.txt' 2> '" + dir + "/err.txt'";
   const int status = std::system(cmd.c_str());
   ASSERT_TRUE(WIFEXITED(status));

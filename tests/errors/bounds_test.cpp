@@ -19,8 +19,8 @@ struct BoundedRun {
   long peak_kilobytes = -1;  // the child's maximum resident set size
 };
 
-// `flotilla args...` in `dir` under `timeout 60` and /usr/bin/time (peak memory).
-BoundedRun run_bounded(const std::vector<std::string>& args, const TempDir& dir) {
+// `flotilla args...` in `dir` under `timeout` (seconds) and /usr/bin/time (peak memory).
+BoundedRun run_bounded(const std::vector<std::string>& args, const TempDir& dir, int seconds = 60) {
   static std::atomic<int> counter{0};
   const std::string id = std::to_string(counter++);
   const fs::path out = dir.path() / ("stdout-" + id + ".txt");
@@ -28,7 +28,7 @@ BoundedRun run_bounded(const std::vector<std::string>& args, const TempDir& dir)
   const fs::path rss = dir.path() / ("rss-" + id + ".txt");
   std::string command = "cd " + shell_quote(dir.path().string()) +
                         " && exec /usr/bin/time -f %M -o " + shell_quote(rss.string()) +
-                        " timeout 60 " + shell_quote(FLOTILLA_BINARY);
+                        " timeout " + std::to_string(seconds) + " " + shell_quote(FLOTILLA_BINARY);
   for (const auto& a : args) command += " " + shell_quote(a);
   command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
   const int status = std::system(command.c_str());
@@ -136,7 +136,9 @@ TEST(ErrorsBounds, TenLevelsOfTenInstancesAreRefusedAtTheBlockLimit) {
 TEST(ErrorsBounds, TenLevelsOfTenInstancesAreRefusedAtTheDefaultBlockLimit) {
   TempDir dir("bounds-fanout-default");
   write_fanout(dir, 10, 10);
-  const BoundedRun r = run_bounded({"check", dir.file("level0.json")}, dir);
+  // A million blocks are made before the refusal: about a minute on one core, longer on a
+  // loaded machine.
+  const BoundedRun r = run_bounded({"check", dir.file("level0.json")}, dir, 300);
   ASSERT_TRUE(r.result.exited && r.result.exit_code == 2) << r.result.describe();
   EXPECT_TRUE(Mentions(r.result.err, {"level10.json", "more than 1000000 blocks", "--max-blocks"}));
 }
