@@ -12,7 +12,14 @@
 namespace flotilla::error_tests {
 namespace {
 
-constexpr long kMaxPeakKilobytes = 500 * 1024;  // 500 MB
+// Under AddressSanitizer (scripts/test.sh --sanitize) the binary's memory and time grow
+// by its shadow memory, redzones and quarantine: the bounds scale with it.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr long kSanitizerFactor = 4;
+#else
+constexpr long kSanitizerFactor = 1;
+#endif
+constexpr long kMaxPeakKilobytes = 500 * 1024 * kSanitizerFactor;  // 500 MB
 
 struct BoundedRun {
   CommandResult result;
@@ -28,7 +35,8 @@ BoundedRun run_bounded(const std::vector<std::string>& args, const TempDir& dir,
   const fs::path rss = dir.path() / ("rss-" + id + ".txt");
   std::string command = "cd " + shell_quote(dir.path().string()) +
                         " && exec /usr/bin/time -f %M -o " + shell_quote(rss.string()) +
-                        " timeout " + std::to_string(seconds) + " " + shell_quote(FLOTILLA_BINARY);
+                        " timeout " + std::to_string(seconds * kSanitizerFactor) + " " +
+                        shell_quote(FLOTILLA_BINARY);
   for (const auto& a : args) command += " " + shell_quote(a);
   command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
   const int status = std::system(command.c_str());
