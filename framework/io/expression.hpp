@@ -16,8 +16,9 @@ namespace flotilla {
 // The nesting levels (parentheses, unary signs, powers) of all the expressions being
 // evaluated at once on one thread, counted together: an expression nests at most 100
 // levels, and one referencing a parameter defined by another expression adds that
-// expression's levels to its own. This bounds the stack the evaluation needs.
-inline constexpr int kMaxExpressionNesting = 2000;
+// expression's levels to its own. This bounds the stack the evaluation needs: 500
+// levels fit an 8 MiB stack even under AddressSanitizer (2000 overflowed it there).
+inline constexpr int kMaxExpressionNesting = 500;
 
 using NameLookup = std::function<Json(const std::string& name)>;
 
