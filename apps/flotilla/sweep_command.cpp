@@ -23,17 +23,10 @@ void SweepOptions::add_to(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   app.add_flag("--quiet", quiet, "no line per case on standard error");
   app.add_option("--max-blocks", max_blocks,
-                 "refuse a diagram that expands to more blocks than this (default 1000000)")
+                 "refuse a diagram that expands to more blocks than this")
+      ->capture_default_str()
       ->check(CLI::PositiveNumber);
-  app.add_option("--max-hits", max_hits,
-                 "refuse a case of more discrete sample hits than this (default 1e8)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-rows", max_rows,
-                 "refuse a case that logs more rows than this (default 1e7)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--max-log-bytes", max_log_bytes,
-                 "refuse a case whose log would be larger than this (default 1e10)")
-      ->check(CLI::PositiveNumber);
+  limits.add_to(app);
 }
 
 namespace {
@@ -44,12 +37,7 @@ int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
   if (options.t_final) spec.solver.t_final = *options.t_final;
   if (options.seeds) spec.seed_count = *options.seeds;
   const std::vector<SweepCase> cases = expand_cases(spec);
-  RunLimits limits;
-  if (options.max_hits > 0) limits.max_hits = options.max_hits;
-  if (options.max_rows > 0) limits.max_rows = options.max_rows;
-  if (options.max_log_bytes > 0) limits.max_log_bytes = options.max_log_bytes;
-  SweepRunner runner(spec, cases.front(), limits,
-                     options.max_blocks > 0 ? options.max_blocks : kDefaultMaxBlocks);
+  SweepRunner runner(spec, cases.front(), options.limits.limits, options.max_blocks);
 
   // Each rank appends its finished cases to a file of its own as it goes: what a sweep
   // that is stopped midway has done is kept (DIR/cases.rank<K>.partial.jsonl).

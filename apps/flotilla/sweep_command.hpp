@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 
+#include "apps/flotilla/options.hpp"
+
 namespace CLI {
 class App;
 }
@@ -17,8 +19,8 @@ struct SweepOptions {
   std::optional<double> t_final;  // overrides the sweep file's (and the diagram's) horizon
   std::optional<int> seeds;       // overrides the number of seeds
   bool quiet = false;
-  double max_hits = 0, max_rows = 0, max_log_bytes = 0;  // 0: the defaults (run_limits.hpp)
-  std::int64_t max_blocks = 0;                           // 0: kDefaultMaxBlocks
+  LimitOptions limits;  // --max-hits, --max-rows, --max-log-bytes, as for run and compare
+  std::int64_t max_blocks = kDefaultMaxBlocks;
 
   void add_to(CLI::App& app);
 };
