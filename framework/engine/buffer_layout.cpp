@@ -44,6 +44,7 @@ void lay_out_blocks(const std::vector<DiagramEntry>& entries, SystemBlueprint& b
     sb.name = e.name;
     sb.origin = e.origin.text();
     sb.type = e.type;
+    sb.state_options = e.state_options;
     sb.state_offset = bp.state_size;
     sb.discrete_offset = bp.discrete_size;
     bp.state_size += e.block->continuous_state_size();
@@ -104,7 +105,10 @@ SystemBlueprint lay_out_buffers(std::vector<DiagramEntry>& entries, const Driver
                                 const Schedule& schedule) {
   check_buffer_sizes(entries);
   for (const auto& e : entries)
-    if (!e.is_port) e.block->check_declarations(e.name, e.origin);
+    if (!e.is_port) {
+      e.block->check_declarations(e.name, e.origin);
+      check_state_options(e.state_options, e.block->continuous_state_size(), e.name, e.origin);
+    }
   SystemBlueprint bp;
   std::vector<int> system_index;
   lay_out_blocks(entries, bp, system_index);

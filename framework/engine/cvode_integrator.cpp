@@ -11,11 +11,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 #include <sstream>
 
 #include "framework/engine/error.hpp"
+#include "framework/engine/format.hpp"
 #include "framework/engine/linear_solver_choice.hpp"
 
 namespace flotilla {
@@ -45,6 +47,22 @@ void cvode_error_handler(int /*code*/, const char* /*module*/, const char* funct
   static_cast<CvodeIntegrator*>(data)->record_error(function, msg);
 }
 
+// The dense and sparse solvers set up Newton's matrix I - gamma J at least every
+// kLinearSetupInterval steps (CVODE's default: 20), each time with a Jacobian evaluated
+// anew (CVODE's default: only every 51 steps). CVODE carries Newton's convergence-rate
+// estimate from step to step and resets it only at a setup: a small rate, estimated while
+// the matrix was fresh, lets it accept a later step's first correction as converged when
+// the matrix has gone stale. On the Oregonator at rtol = atol = 1e-4 the long steps of
+// the slow phase (h = 9 at order 4) so let y1 drift off its slow manifold
+// y1 = y2 / (y2 - 1) (1.17 instead of 1.41 at t = 284.5), and at the next spike the error
+// test fails seven times at every step size (CV_ERR_FAILURE). Over 90 runs of the diagram
+// (dense and klu, rtol = atol from 1e-3 to 1e-6, y1(0) perturbed by up to 1e-4) 22 fail
+// with CVODE's defaults, 2 with setups every 2 steps, 5 with Jacobians every 5 steps, and
+// none with both as here; the right-hand sides (Jacobians included) stay within a factor
+// 2 on the stiff examples. Krylov has no matrix and keeps CVODE's defaults.
+constexpr long kLinearSetupInterval = 10;
+constexpr long kJacobianInterval = 1;  // a new Jacobian at every setup
+
 }  // namespace
 
 CvodeIntegrator::CvodeIntegrator(const SolverSettings& settings, OdeSystem& system, int size)
@@ -71,6 +89,8 @@ CvodeIntegrator::CvodeIntegrator(const SolverSettings& settings, OdeSystem& syst
     error_weights_.reset(N_VClone(y_.get()));
     if (error_weights_ == nullptr) throw Error("cvode: cannot allocate the error weights");
   }
+  output_.reset(N_VClone(y_.get()));
+  if (output_ == nullptr) throw Error("cvode: cannot allocate the output vector");
 }
 
 void SundialsDeleter::operator()(_SUNContext* context) const {
@@ -109,10 +129,7 @@ void CvodeIntegrator::reset(double t, std::span<const double> x) {
   if (!initialized_) {
     check(CVodeInit(memory_.get(), cvode_rhs, t, y_.get()), "CVodeInit");
     check(CVodeSetUserData(memory_.get(), this), "CVodeSetUserData");
-    check(CVodeSStolerances(memory_.get(), settings_.relative_tolerance,
-                            settings_.absolute_tolerance),
-          "CVodeSStolerances");
-    check(CVodeSetMaxNumSteps(memory_.get(), settings_.max_steps), "CVodeSetMaxNumSteps");
+    set_tolerances_and_constraints();
     if (settings_.max_step > 0.0)
       check(CVodeSetMaxStep(memory_.get(), settings_.max_step), "CVodeSetMaxStep");
     attach_linear_solver();
@@ -124,8 +141,33 @@ void CvodeIntegrator::reset(double t, std::span<const double> x) {
     check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
   }
   advanced_since_reset_ = false;
+  t_reached_ = t;
   if (settings_.initial_step > 0.0)
     check(CVodeSetInitStep(memory_.get(), settings_.initial_step), "CVodeSetInitStep");
+}
+
+// The solver's rtol with one atol for all states, or the system's per-state atol; the
+// system's non-negativity constraints (CVODE copies both vectors).
+void CvodeIntegrator::set_tolerances_and_constraints() {
+  const std::span<const double> atol = system_.absolute_tolerances();
+  if (atol.empty()) {
+    check(CVodeSStolerances(memory_.get(), settings_.relative_tolerance,
+                            settings_.absolute_tolerance),
+          "CVodeSStolerances");
+  } else {
+    SundialsHandle<_generic_N_Vector> tolerances(N_VClone(y_.get()));
+    if (tolerances == nullptr) throw Error("cvode: cannot allocate the absolute tolerances");
+    std::copy(atol.begin(), atol.end(), N_VGetArrayPointer(tolerances.get()));
+    check(CVodeSVtolerances(memory_.get(), settings_.relative_tolerance, tolerances.get()),
+          "CVodeSVtolerances");
+  }
+  const std::span<const double> constraints = system_.state_constraints();
+  if (!constraints.empty()) {
+    SundialsHandle<_generic_N_Vector> vector(N_VClone(y_.get()));
+    if (vector == nullptr) throw Error("cvode: cannot allocate the constraints");
+    std::copy(constraints.begin(), constraints.end(), N_VGetArrayPointer(vector.get()));
+    check(CVodeSetConstraints(memory_.get(), vector.get()), "CVodeSetConstraints");
+  }
 }
 
 void CvodeIntegrator::attach_linear_solver() {
@@ -140,6 +182,7 @@ void CvodeIntegrator::attach_linear_solver() {
       linear_solver_.reset(SUNLinSol_Dense(y_.get(), matrix_.get(), context_.get()));
       check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()),
             "CVodeSetLinearSolver");
+      set_direct_solver_frequencies();
       return;
     case LinearSolver::kSparse:
       matrix_.reset(SUNSparseMatrix(size_, size_, pattern_->nonzeros(), CSC_MAT, context_.get()));
@@ -153,6 +196,7 @@ void CvodeIntegrator::attach_linear_solver() {
       check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()),
             "CVodeSetLinearSolver");
       check(CVodeSetJacFn(memory_.get(), cvode_sparse_jacobian), "CVodeSetJacFn");
+      set_direct_solver_frequencies();
       return;
     case LinearSolver::kNone:
     case LinearSolver::kAutomatic:
@@ -161,6 +205,11 @@ void CvodeIntegrator::attach_linear_solver() {
             "CVodeSetNonlinearSolver");
       return;
   }
+}
+
+void CvodeIntegrator::set_direct_solver_frequencies() {
+  check(CVodeSetLSetupFrequency(memory_.get(), kLinearSetupInterval), "CVodeSetLSetupFrequency");
+  check(CVodeSetJacEvalFrequency(memory_.get(), kJacobianInterval), "CVodeSetJacEvalFrequency");
 }
 
 // J = d f / d y by differences, one right-hand side per group of columns that share no
@@ -215,23 +264,78 @@ int CvodeIntegrator::sparse_jacobian(double t, N_Vector y, N_Vector fy, SUNMatri
   return 0;
 }
 
+// CVODE's own steps toward the stop time (the next sample hit or the end of the run), one
+// per call, and the state at tout interpolated from the last one (CVodeGetDky): the steps
+// depend on the diagram and its sample hits, never on the output grid. (CV_NORMAL towards
+// each output time would estimate the first step from the first output time.)
 void CvodeIntegrator::advance(double tout, double tstop, std::span<double> x) {
   check(CVodeSetStopTime(memory_.get(), tstop), "CVodeSetStopTime");
-  realtype reached = 0.0;
+  min_step_ = minimum_step(settings_, std::max(std::fabs(t_reached_), std::fabs(tout)));
+  check(CVodeSetMinStep(memory_.get(), min_step_), "CVodeSetMinStep");
   last_error_.clear();
-  advanced_since_reset_ = true;
-  const int flag = CVode(memory_.get(), tout, y_.get(), &reached, CV_NORMAL);
-  if (flag < 0) {
-    realtype t_current = reached;
-    CVodeGetCurrentTime(memory_.get(), &t_current);
-    std::ostringstream msg;
-    msg.precision(10);
-    msg << "solver failed at t = " << t_current << ": " << flag_name(flag);
-    if (!last_error_.empty()) msg << " (" << last_error_ << ")";
-    throw SolverError(msg.str(), t_current);
+  long steps = 0;
+  while (t_reached_ < tout) {
+    if (steps == settings_.max_steps)
+      fail("took max_steps = " + std::to_string(settings_.max_steps) +
+               " steps without reaching the next output time " + format_number(tout),
+           CV_TOO_MUCH_WORK);
+    realtype reached = t_reached_;
+    advanced_since_reset_ = true;
+    const int flag = CVode(memory_.get(), tstop, y_.get(), &reached, CV_ONE_STEP);
+    if (flag < 0) fail(last_error_, flag);
+    ++steps;
+    t_reached_ = reached;
+    if (flag == CV_TSTOP_RETURN) break;
   }
-  const double* y = N_VGetArrayPointer(y_.get());
+  N_Vector at_tout = y_.get();
+  if (tout != t_reached_) {
+    check(CVodeGetDky(memory_.get(), tout, 0, output_.get()), "CVodeGetDky");
+    at_tout = output_.get();
+  }
+  const double* y = N_VGetArrayPointer(at_tout);
   std::copy(y, y + size_, x.begin());
+  // CVODE accepts a step whose constraint violation is within the tolerance, and the
+  // interpolating polynomial may dip below a step's values: a non-negative state is handed
+  // out (to outputs, the log and a restart) clamped at 0.
+  const std::span<const double> constraints = system_.state_constraints();
+  for (std::size_t i = 0; i < constraints.size(); ++i)
+    if (constraints[i] > 0.0 && x[i] < 0.0) x[i] = 0.0;
+}
+
+// Throws SolverError at CVODE's current time with the reason and what CVODE knew: the
+// last state, the weighted local error estimates, the last step tried.
+void CvodeIntegrator::fail(const std::string& reason, int flag) {
+  realtype t_current = t_reached_;
+  CVodeGetCurrentTime(memory_.get(), &t_current);
+  FailedStep failed;
+  const double* y = N_VGetArrayPointer(y_.get());
+  failed.state.assign(y, y + size_);
+  SundialsHandle<_generic_N_Vector> errors(N_VClone(y_.get()));
+  SundialsHandle<_generic_N_Vector> weights(N_VClone(y_.get()));
+  if (errors != nullptr && weights != nullptr &&
+      CVodeGetEstLocalErrors(memory_.get(), errors.get()) == CV_SUCCESS &&
+      CVodeGetErrWeights(memory_.get(), weights.get()) == CV_SUCCESS) {
+    N_VProd(errors.get(), weights.get(), errors.get());
+    const double* e = N_VGetArrayPointer(errors.get());
+    failed.weighted_errors.assign(e, e + size_);
+  }
+  CVodeGetCurrentStep(memory_.get(), &failed.step);
+  failed.step_too_small = (flag == CV_ERR_FAILURE || flag == CV_CONV_FAILURE) &&
+                          std::fabs(failed.step) <= min_step_ * (1.0 + 1e-9);
+  failed.rhs_not_finite = flag == CV_FIRST_RHSFUNC_ERR || flag == CV_REPTD_RHSFUNC_ERR ||
+                          flag == CV_RHSFUNC_FAIL || flag == CV_UNREC_RHSFUNC_ERR;
+  std::ostringstream msg;
+  msg.precision(10);
+  msg << "solver failed at t = " << t_current << ": " << flag_name(flag);
+  if (!reason.empty()) msg << " (" << reason << ")";
+  if (failed.step_too_small) {
+    char step[32];
+    std::snprintf(step, sizeof step, "%.3g", min_step_);
+    msg << "; the step fell to the minimum step " << step
+        << (settings_.min_step > 0.0 ? " (solver.min_step)"
+                                     : " (1000 units of roundoff of t, solver.min_step)");
+  }
+  throw SolverError(msg.str(), t_current, std::move(failed));
 }
 
 void CvodeIntegrator::add_counters(RunStats& s) const {

@@ -33,6 +33,9 @@ class CvodeIntegrator final : public Integrator {
   void check(int flag, const char* call) const;
   void add_counters(RunStats& stats) const;
   void attach_linear_solver();
+  void set_tolerances_and_constraints();
+  void set_direct_solver_frequencies();
+  [[noreturn]] void fail(const std::string& reason, int flag);
 
   SolverSettings settings_;
   OdeSystem& system_;
@@ -40,10 +43,13 @@ class CvodeIntegrator final : public Integrator {
   LinearSolver linear_solver_kind_ = LinearSolver::kNone;
   bool initialized_ = false;
   bool advanced_since_reset_ = false;  // CVode ran since the last (re)initialisation
+  double t_reached_ = 0.0;             // where CVODE's last step ended
+  double min_step_ = 0.0;              // the minimum step of the current advance()
   // Declared in the order they are made: freed in reverse, CVODE's memory first.
   SundialsHandle<_SUNContext> context_;
   SundialsHandle<_generic_N_Vector> y_;
   SundialsHandle<_generic_N_Vector> error_weights_;
+  SundialsHandle<_generic_N_Vector> output_;  // the state interpolated at an output time
   SundialsHandle<_generic_SUNMatrix> matrix_;
   SundialsHandle<_generic_SUNLinearSolver> linear_solver_;
   SundialsHandle<_generic_SUNNonlinearSolver> nonlinear_solver_;

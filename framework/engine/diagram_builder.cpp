@@ -23,7 +23,7 @@ class PortBlock final : public Block {
 }  // namespace
 
 Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block,
-                           SourceLocation origin, std::string type) {
+                           SourceLocation origin, std::string type, StateOptions state_options) {
   if (name.empty() || name.find('.') != std::string::npos)
     throw DiagramError(
         located_error(origin, "block name '" + name + "' must be non-empty and contain no '.'"));
@@ -32,7 +32,8 @@ Block& DiagramBuilder::add(const std::string& name, std::unique_ptr<Block> block
     throw DiagramError(located_error(origin, "duplicate block name '" + name +
                                                  "' (first declared at " +
                                                  entries_[existing->second].origin.text() + ")"));
-  entries_.push_back({name, std::move(origin), std::move(block), std::move(type), false, ""});
+  entries_.push_back({name, std::move(origin), std::move(block), std::move(type), false, "",
+                      std::move(state_options)});
   return *entries_.back().block;
 }
 

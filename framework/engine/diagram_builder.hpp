@@ -34,8 +34,9 @@ class DiagramBuilder {
  public:
   // Adds a leaf block. `origin` says where it was declared (for error messages).
   // `type` is its registered type name, if any (for descriptions).
+  // `state_options` (atol, nonnegative) apply to its continuous states.
   Block& add(const std::string& name, std::unique_ptr<Block> block, SourceLocation origin = {},
-             std::string type = "");
+             std::string type = "", StateOptions state_options = {});
   // Adds a subsystem port: a pass-through "name" with input "u" and output "y" of
   // the given width, removed when the diagram is built (its consumers read its driver).
   // `description` names it in errors, e.g. "input port 'u' of subsystem 'vessel1'".

@@ -68,14 +68,27 @@ class DiagramError : public Error {
   std::string text_;
 };
 
-// The integration failed (solver error, non-finite state); the message gives time and reason.
+// What an integrator knew when it failed, for naming the states behind the failure.
+struct FailedStep {
+  std::vector<double> state;            // the last state it reached (at time())
+  std::vector<double> weighted_errors;  // per state: local error estimate * error weight
+  double step = 0.0;                    // the last step it tried
+  bool step_too_small = false;          // the step fell to the minimum (or below roundoff)
+  bool rhs_not_finite = false;          // the right-hand side kept giving inf or nan
+};
+
+// The integration failed (solver error, non-finite state); the message gives time and
+// reason, failed_step() what the integrator knew (empty vectors where it knew nothing).
 class SolverError : public Error {
  public:
-  SolverError(const std::string& message, double time) : Error(message), time_(time) {}
+  SolverError(const std::string& message, double time, FailedStep failed = {})
+      : Error(message), time_(time), failed_(std::move(failed)) {}
   double time() const { return time_; }
+  const FailedStep& failed_step() const { return failed_; }
 
  private:
   double time_;
+  FailedStep failed_;
 };
 
 }  // namespace flotilla

@@ -8,6 +8,7 @@
 
 #include "framework/engine/block.hpp"
 #include "framework/engine/error.hpp"
+#include "framework/engine/state_options.hpp"
 
 namespace flotilla {
 
@@ -16,9 +17,10 @@ struct DiagramEntry {
   std::string name;
   SourceLocation origin;
   std::unique_ptr<Block> block;
-  std::string type;         // registered type name, "" if none
-  bool is_port = false;     // a subsystem port
-  std::string description;  // for a subsystem port: how errors name it
+  std::string type;            // registered type name, "" if none
+  bool is_port = false;        // a subsystem port
+  std::string description;     // for a subsystem port: how errors name it
+  StateOptions state_options;  // atol and nonnegative of a leaf's continuous states
 };
 
 // A connection as written: output "block.port" to input "block.port".

@@ -18,6 +18,12 @@ class OdeSystem {
   // The sparsity pattern of d(xdot)/dx, for the sparse direct solver; nullptr when the
   // system cannot say (the sparse solver then refuses to start).
   virtual const SparsityPattern* jacobian_pattern() { return nullptr; }
+  // Per-state absolute tolerances (one per state), or empty when every state takes the
+  // solver's atol.
+  virtual std::span<const double> absolute_tolerances() const { return {}; }
+  // Per-state inequality constraints in CVODE's convention (0: none, 1: x >= 0), or
+  // empty when there are none.
+  virtual std::span<const double> state_constraints() const { return {}; }
 };
 
 class Integrator {

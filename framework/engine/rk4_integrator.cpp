@@ -25,8 +25,13 @@ void Rk4Integrator::reset(double t, std::span<const double> x) {
 
 void Rk4Integrator::call(double t, const double* x, double* xdot) {
   ++evaluations_;
-  if (system_.rhs(t, x, xdot) != 0)
-    throw SolverError("rk4: the right-hand side is not finite at t = " + format_number(t), t);
+  if (system_.rhs(t, x, xdot) != 0) {
+    FailedStep failed;
+    failed.state = x_;
+    failed.rhs_not_finite = true;
+    throw SolverError("rk4: the right-hand side is not finite at t = " + format_number(t), t,
+                      std::move(failed));
+  }
 }
 
 void Rk4Integrator::advance(double tout, double /*tstop*/, std::span<double> x) {

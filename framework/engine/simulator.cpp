@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "framework/engine/error.hpp"
+#include "framework/engine/failure_diagnosis.hpp"
 #include "framework/engine/format.hpp"
 #include "framework/engine/jacobian_pattern.hpp"
 
@@ -107,6 +108,34 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   for (const OutputStep& step : system_.execution_order())
     if (!blocks[step.block].block->is_discrete()) continuous_steps_.push_back(step);
   rhs_steps_ = derivative_steps(system_, continuous_steps_);
+  gather_state_options();
+}
+
+void Simulator::gather_state_options() {
+  const auto& blocks = system_.blocks();
+  const bool any_atol = std::any_of(blocks.begin(), blocks.end(), [](const SystemBlock& sb) {
+    return !sb.state_options.absolute_tolerance.empty();
+  });
+  const bool any_nonnegative = std::any_of(blocks.begin(), blocks.end(), [](const SystemBlock& sb) {
+    return sb.state_options.nonnegative;
+  });
+  const auto n = static_cast<std::size_t>(system_.state_size());
+  if (any_atol) absolute_tolerances_.assign(n, settings_.absolute_tolerance);
+  if (any_nonnegative) constraints_.assign(n, 0.0);
+  for (const SystemBlock& sb : blocks) {
+    const int size = sb.block->continuous_state_size();
+    for (int i = 0; i < size; ++i) {
+      const auto k = static_cast<std::size_t>(sb.state_offset + i);
+      if (any_atol)
+        absolute_tolerances_[k] = sb.state_options.tolerance_of(i, settings_.absolute_tolerance);
+      if (sb.state_options.nonnegative) constraints_[k] = 1.0;
+    }
+    if (sb.state_options.nonnegative && settings_.method == Method::kRk4)
+      throw DiagramError(sb.origin + ": block '" + sb.name +
+                         "' has \"nonnegative\" states, which need a variable-step method "
+                         "(bdf or adams): the fixed-step rk4 cannot reject a step that makes a "
+                         "state negative");
+  }
 }
 
 const SparsityPattern* Simulator::jacobian_pattern() {
@@ -152,8 +181,39 @@ int Simulator::rhs(double t, const double* x, double* xdot) {
   }
   const int n = system_.state_size();
   for (int i = 0; i < n; ++i)
-    if (!std::isfinite(xdot[i])) return 1;
+    if (!std::isfinite(xdot[i])) {
+      note_non_finite(t, xdot);
+      return 1;
+    }
   return 0;
+}
+
+// Records the first block of the right-hand side (in execution order) whose output is
+// not finite, or else the first non-finite derivative: for the failure's message, if
+// the integrator gives up. Allocates nothing (the right-hand side's path).
+void Simulator::note_non_finite(double t, const double* xdot) {
+  const auto& blocks = system_.blocks();
+  non_finite_ = NonFiniteSource{};
+  non_finite_.time = t;
+  for (const OutputStep& step : rhs_steps_) {
+    const auto& slices = output_slices_[static_cast<std::size_t>(step.block)];
+    const int first = step.port >= 0 ? step.port : 0;
+    const int last = step.port >= 0 ? step.port + 1 : static_cast<int>(slices.size());
+    for (int p = first; p < last; ++p)
+      for (int k = 0; k < slices[p].size; ++k)
+        if (!std::isfinite(slices[p].data[k])) {
+          non_finite_ = {step.block, p, k, slices[p].data[k], t};
+          return;
+        }
+  }
+  for (int b : stateful_blocks_) {
+    const SystemBlock& sb = blocks[b];
+    for (int k = 0; k < sb.block->continuous_state_size(); ++k)
+      if (!std::isfinite(xdot[sb.state_offset + k])) {
+        non_finite_ = {b, -1, k, xdot[sb.state_offset + k], t};
+        return;
+      }
+  }
 }
 
 void Simulator::initialize() {
@@ -183,6 +243,7 @@ void Simulator::initialize() {
   for (double v : x_)
     if (!std::isfinite(v))
       throw SolverError("the initial state is not finite", settings_.start_time);
+  initial_x_ = x_;
 }
 
 void Simulator::log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink) {
@@ -317,6 +378,9 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
   } catch (const SolverError& e) {
     result.status = RunResult::Status::kFailed;
     result.message = e.what();
+    const std::string why = explain_failure(system_, e.failed_step(), e.time(), initial_x_,
+                                            settings_.start_time, non_finite_);
+    if (!why.empty()) result.message += ": " + why;
     run.t = e.time();
   } catch (const Error& e) {
     result.status = RunResult::Status::kFailed;

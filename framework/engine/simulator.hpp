@@ -7,8 +7,10 @@
 //     initial state (reading its inputs if it declared so), then computes outputs;
 //  2. integration between events with CVODE (or RK4). Events are the output grid
 //     t0 + j * dt and the discrete sample hits offset + k * period (both from integer
-//     counters). The integrator never steps past the next hit (stop time), and the
-//     output grid is sampled with CVODE's dense output (CV_NORMAL interpolation);
+//     counters). The integrator never steps past the next hit (stop time); CVODE's
+//     steps are its own (one per call, towards that stop time) and the output grid is
+//     interpolated from them (CVodeGetDky), so the output interval never changes the
+//     trajectory;
 //  3. at a sample hit: outputs of continuous blocks and of the discrete blocks that
 //     hit, then their updates, then the integrator is re-initialised.
 //
@@ -23,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "framework/engine/failure_diagnosis.hpp"
 #include "framework/engine/integrator.hpp"
 #include "framework/engine/log_columns.hpp"
 #include "framework/engine/run_stats.hpp"
@@ -69,6 +72,9 @@ class Simulator final : private OdeSystem {
 
   // The sparsity pattern of d(xdot)/dx from the diagram's structure (computed once).
   const SparsityPattern* jacobian_pattern() override;
+  // Per-state atol and non-negativity from the blocks' "atol" and "nonnegative".
+  std::span<const double> absolute_tolerances() const override { return absolute_tolerances_; }
+  std::span<const double> state_constraints() const override { return constraints_; }
 
   const SolverSettings& settings() const { return settings_; }
   // The values after the run (or the failure): for tests.
@@ -80,6 +86,8 @@ class Simulator final : private OdeSystem {
   int rhs(double t, const double* x, double* xdot) override;
   void compute_outputs(const std::vector<OutputStep>& steps, bool at_hit);
   void initialize();
+  void gather_state_options();
+  void note_non_finite(double t, const double* xdot);
   void log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink);
   struct RunState;
   void begin_log(const std::vector<LogColumn>& columns, SignalSink& sink);
@@ -106,6 +114,10 @@ class Simulator final : private OdeSystem {
   std::vector<std::vector<int>> blocks_by_rate_;  // discrete blocks by sample time index
   std::vector<char> hitting_;                     // per block: hits at the current event
   std::vector<double> hit_times_;                 // per rate: its tick time at the current event
+  std::vector<double> absolute_tolerances_;       // per state, empty if all take the solver's
+  std::vector<double> constraints_;               // per state (1: >= 0), empty if none
+  std::vector<double> initial_x_;                 // the state after initialisation
+  NonFiniteSource non_finite_;                    // where the right-hand side last was not finite
 };
 
 }  // namespace flotilla

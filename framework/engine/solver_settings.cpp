@@ -1,6 +1,8 @@
 #include "framework/engine/solver_settings.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/format.hpp"
@@ -52,6 +54,14 @@ LinearSolver parse_linear_solver(const std::string& name) {
                      "' (expected auto, dense, klu, krylov or none)");
 }
 
+double minimum_step(const SolverSettings& settings, double t) {
+  double h = settings.min_step > 0.0
+                 ? settings.min_step
+                 : kMinStepUlps * std::numeric_limits<double>::epsilon() * std::fabs(t);
+  if (settings.max_step > 0.0) h = std::min(h, settings.max_step);
+  return h;
+}
+
 void validate(const SolverSettings& s) {
   auto fail = [](const char* key, const std::string& what) {
     throw SolverSettingError(key, std::string(key) + " " + what);
@@ -72,6 +82,9 @@ void validate(const SolverSettings& s) {
     fail("max_step", "must be >= 0 (0: no limit), got " + format_number(s.max_step));
   if (s.initial_step < 0.0 || !std::isfinite(s.initial_step))
     fail("initial_step", "must be >= 0 (0: automatic), got " + format_number(s.initial_step));
+  if (s.min_step < 0.0 || !std::isfinite(s.min_step))
+    fail("min_step", "must be >= 0 (0: " + format_number(kMinStepUlps) +
+                         " units of roundoff of the time), got " + format_number(s.min_step));
   if (s.max_steps < 1) fail("max_steps", "must be >= 1");
   if (s.method == Method::kRk4 && s.linear_solver != LinearSolver::kAutomatic &&
       s.linear_solver != LinearSolver::kNone)
@@ -101,6 +114,7 @@ SolverSettings solver_settings_from(const Params& p) {
   s.absolute_tolerance = p.scalar("atol", s.absolute_tolerance);
   s.max_step = p.scalar("max_step", s.max_step);
   s.initial_step = p.scalar("initial_step", s.initial_step);
+  s.min_step = p.scalar("min_step", s.min_step);
   s.max_steps = static_cast<long>(p.integer("max_steps", s.max_steps));
   s.rk4_step = p.scalar("rk4_step", s.rk4_step);
   s.start_time = p.scalar("t_start", s.start_time);

@@ -29,7 +29,8 @@ struct SolverSettings {
   double absolute_tolerance = 1e-8;
   double max_step = 0.0;      // 0: no limit
   double initial_step = 0.0;  // 0: CVODE's estimate
-  long max_steps = 500000;    // CVODE's limit on internal steps between two outputs
+  double min_step = 0.0;      // 0: kMinStepUlps units of roundoff of the time (minimum_step())
+  long max_steps = 500000;    // the most steps between two output times (or sample hits)
   double rk4_step = 1e-3;     // step of the fixed-step method
   double start_time = 0.0;
   double final_time = 10.0;
@@ -57,11 +58,21 @@ class SolverSettingError : public DiagramError {
 // above this is refused (a smaller step would take days, or overflow the step count).
 inline constexpr double kMaxRk4Steps = 1e9;
 
+// The smallest step CVODE may take at time t when min_step is 0: kMinStepUlps units of
+// roundoff of t (2.2e-13 |t|; none at t = 0), so that t + h still carries h to three
+// digits. A solution that needs smaller steps is singular there (it grows without bound,
+// or jumps where the diagram declares no event), and the run fails saying so instead of
+// creeping on at steps of 1e-150 that no longer move t. It is relative to the time, not to
+// the horizon: a fast transition late in a long run (Van der Pol over 1e7 s) is legitimate.
+// Never above max_step.
+inline constexpr double kMinStepUlps = 1000.0;
+double minimum_step(const SolverSettings& settings, double t);
+
 // Throws SolverSettingError when a value is out of range (non-positive tolerance, ...).
 void validate(const SolverSettings& settings);
 
 // The settings a diagram's "solver" object gives (its values resolved: plain numbers and
-// strings; keys method, linear_solver, rtol, atol, max_step, initial_step, max_steps,
+// strings; keys method, linear_solver, rtol, atol, max_step, initial_step, min_step, max_steps,
 // rk4_step, t_start, t_final, output_interval), the others at their defaults, validated.
 // Errors name the setting: p.error(key, ...), "<p.where()>/rtol: rtol must be ...".
 SolverSettings solver_settings_from(const Params& p);

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "framework/engine/block.hpp"
+#include "framework/engine/state_options.hpp"
 
 namespace flotilla {
 
@@ -28,6 +29,7 @@ struct SystemBlock {
   int state_offset = 0;
   int discrete_offset = 0;
   int sample_time_index = -1;  // index into System::sample_times(), -1 if continuous
+  StateOptions state_options;  // its continuous states' atol and nonnegative, if given
 };
 
 // One step of the execution order: block `block` computes output `port`, or all

@@ -146,7 +146,8 @@ class Loader {
   void declare_block(FileContext& here, const Json& spec, const std::string& pointer) {
     const SourceLocation at{here.file, pointer};
     check_object(spec, at, "a block {\"name\", \"type\", \"params\"}",
-                 {"name", "type", "params", "subsystem", "variants", "description", "comment"});
+                 {"name", "type", "params", "subsystem", "variants", "description", "comment",
+                  "atol", "nonnegative"});
     if (!spec.contains("name")) throw DiagramError(at, "missing \"name\"");
     const std::string name = string_at(spec, "name", at);
     if (!is_identifier(name))
@@ -170,6 +171,10 @@ class Loader {
     }
     LocalBlock local;
     local.pointer = pointer;
+    if (is_subsystem && (spec.contains("atol") || spec.contains("nonnegative")))
+      throw DiagramError(at / (spec.contains("atol") ? "/atol" : "/nonnegative"),
+                         "\"atol\" and \"nonnegative\" apply to a block's own continuous "
+                         "states: set them on the blocks inside the subsystem");
     if (is_subsystem)
       declare_subsystem(here, spec, at, name, params, local);
     else
@@ -211,6 +216,10 @@ class Loader {
       throw DiagramError(at / "/type", Registry::global().unknown_type_message(type));
     const std::string full = here.prefix + name;
     count_block(at, full);
+    StateOptions state_options = state_options_of(here, spec, at);
+    if ((type == "Inport" || type == "Outport") && !state_options.empty())
+      throw DiagramError(at, "an " + type + " has no continuous state: \"atol\" and " +
+                                 "\"nonnegative\" apply to blocks with continuous states");
     if (type == "Inport" || type == "Outport") {
       declare_port(*block_type, full, params, at, here.prefix, name);
       local.kind = type == "Inport" ? Kind::kInport : Kind::kOutport;
@@ -219,7 +228,37 @@ class Loader {
     // Params and blocks locate their errors by pointer ("/blocks/3/params/gain: ...");
     // load_file locates them in this file.
     builder_.add(full, Registry::global().make(type, Params(params, at.pointer + "/params")), at,
-                 type);
+                 type, std::move(state_options));
+  }
+
+  // A block's "atol" (a number, or an array of one number per continuous state) and
+  // "nonnegative" (a boolean), their expressions evaluated in the file's scope; the
+  // builder checks them against the block's state count.
+  static StateOptions state_options_of(FileContext& here, const Json& spec,
+                                       const SourceLocation& at) {
+    StateOptions options;
+    if (spec.contains("atol")) {
+      const Json atol = here.scope.resolve(spec["atol"], at.pointer + "/atol");
+      const bool numbers =
+          atol.is_array() && !atol.empty() &&
+          std::all_of(atol.begin(), atol.end(), [](const Json& v) { return v.is_number(); });
+      if (!atol.is_number() && !numbers)
+        throw DiagramError(at / "/atol",
+                           "expected a positive number or an array of them (one per continuous "
+                           "state), got " +
+                               type_name(atol));
+      if (atol.is_number())
+        options.absolute_tolerance = {atol.get<double>()};
+      else
+        for (const Json& v : atol) options.absolute_tolerance.push_back(v.get<double>());
+    }
+    if (spec.contains("nonnegative")) {
+      const Json flag = here.scope.resolve(spec["nonnegative"], at.pointer + "/nonnegative");
+      if (!flag.is_boolean())
+        throw DiagramError(at / "/nonnegative", "expected true or false, got " + type_name(flag));
+      options.nonnegative = flag.get<bool>();
+    }
+    return options;
   }
 
   // Counts a block before it is made: the expansion of subsystem instances stops at the
@@ -300,7 +339,7 @@ class Loader {
   static SolverSettings solver(const Json& root, const std::string& file, Scope& scope) {
     if (!root.contains("solver")) return {};
     check_object(root["solver"], SourceLocation{file, "/solver"}, "an object of solver settings",
-                 {"method", "linear_solver", "rtol", "atol", "max_step", "initial_step",
+                 {"method", "linear_solver", "rtol", "atol", "max_step", "initial_step", "min_step",
                   "max_steps", "rk4_step", "t_start", "t_final", "output_interval", "comment"});
     Json raw = root["solver"];
     raw.erase("comment");

@@ -37,18 +37,25 @@ Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const Run
       {"wall_seconds", st.wall_seconds},
   };
   report["solver"] = {
-      {"method", to_string(s.method)},
-      {"linear_solver", to_string(s.linear_solver)},
-      {"rtol", s.relative_tolerance},
-      {"atol", s.absolute_tolerance},
-      {"max_step", s.max_step},
-      {"initial_step", s.initial_step},
-      {"max_steps", s.max_steps},
-      {"rk4_step", s.rk4_step},
-      {"t_start", s.start_time},
-      {"t_final", s.final_time},
-      {"output_interval", s.output_interval},
+      {"method", to_string(s.method)}, {"linear_solver", to_string(s.linear_solver)},
+      {"rtol", s.relative_tolerance},  {"atol", s.absolute_tolerance},
+      {"max_step", s.max_step},        {"initial_step", s.initial_step},
+      {"min_step", s.min_step},        {"max_steps", s.max_steps},
+      {"rk4_step", s.rk4_step},        {"t_start", s.start_time},
+      {"t_final", s.final_time},       {"output_interval", s.output_interval},
   };
+  // The blocks' own "atol" and "nonnegative" over the solver's (see state_options.hpp).
+  Json state_options = Json::array();
+  for (const SystemBlock& sb : diagram.system.blocks()) {
+    const StateOptions& o = sb.state_options;
+    if (o.empty()) continue;
+    Json entry = {{"block", sb.name}, {"nonnegative", o.nonnegative}};
+    if (!o.absolute_tolerance.empty())
+      entry["atol"] = o.absolute_tolerance.size() == 1 ? Json(o.absolute_tolerance[0])
+                                                       : Json(o.absolute_tolerance);
+    state_options.push_back(std::move(entry));
+  }
+  report["solver"]["state_options"] = std::move(state_options);
   Json variants = Json::object();
   for (const auto& v : diagram.variants) variants[v.path] = v.choice;
   report["variants"] = variants;

@@ -265,11 +265,14 @@ TEST(SweepRunner, WidthChangeFailsThatCaseOnlyAndNamesTheBlock) {
   const auto rows = parse_csv(csv);
   ASSERT_EQ(rows.size(), 4u) << csv;
   EXPECT_EQ(rows[0], (std::vector<std::string>{"case", "status", "v", "x0_final", "message"}));
-  EXPECT_EQ(rows[1], (std::vector<std::string>{"0", "completed", "[1,1]", "3", ""})) << csv;
+  ASSERT_EQ(rows[1].size(), 5u) << csv;
+  EXPECT_EQ(rows[1][1], "completed");
+  EXPECT_EQ(rows[1][2], "[1,1]");  // quoted in the file, for its comma
+  EXPECT_NEAR(std::stod(rows[1][3]), 3.0, 1e-12) << csv;
   EXPECT_EQ(rows[2][1], "failed");
   EXPECT_EQ(rows[2][3], "");  // no metrics for a failed case
   EXPECT_EQ(rows[2][4], bad.message);
-  EXPECT_NE(csv.find("\n0,completed,\"[1,1]\",3,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\n0,completed,\"[1,1]\","), std::string::npos) << csv;
 }
 
 // The structure is that of the first case, not of the diagram's defaults (T = 0.1): a sweep
