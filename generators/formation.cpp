@@ -1,5 +1,7 @@
 #include "generators/formation.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <system_error>
@@ -225,10 +227,15 @@ void write_formation(const FormationSpec& spec, const fs::path& vessel_json, con
   located.vessel_subsystem = relative_reference(vessel_json, file.parent_path());
   const std::string text = format_diagram(formation_diagram(located));
   if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
+  errno = 0;
   std::ofstream out(file, std::ios::binary);
   out << text;
   out.close();
-  if (!out) throw Error("formation: cannot write '" + file.string() + "'");
+  if (!out) {
+    const int error = errno;
+    throw Error("formation: cannot write '" + file.string() + "'" +
+                (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
+  }
 }
 
 }  // namespace flotilla::generators

@@ -27,6 +27,7 @@ class SingleProcess final : public CaseDistribution {
     sort_by_case(local);
     return local;
   }
+  bool all(bool ok) override { return ok; }
 };
 
 // The number of ranks the launcher says this process has (Open MPI, MPICH/PMI), or 0.
@@ -79,6 +80,12 @@ class MpiDistribution final : public CaseDistribution {
     }
     sort_by_case(local);
     return local;
+  }
+
+  bool all(bool ok) override {
+    int mine = ok ? 1 : 0, every = 0;
+    MPI_Allreduce(&mine, &every, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+    return every == 1;
   }
 
  private:

@@ -16,6 +16,8 @@ class CaseDistribution {
   virtual int size() const = 0;
   // On rank 0: every rank's results, in case order; on the others: empty.
   virtual std::vector<CaseResult> gather(std::vector<CaseResult> local) = 0;
+  // Whether `ok` holds on every rank (a collective call: every rank must make it).
+  virtual bool all(bool ok) = 0;
   bool owns(int case_index) const { return case_index % size() == rank(); }
 };
 

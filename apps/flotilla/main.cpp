@@ -1,43 +1,39 @@
 // flotilla: run, check, list and draw block diagrams, write formation diagrams, run sweeps.
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <csignal>
-#include <fstream>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
 #include <memory>
 #include <new>
 
+#include "apps/flotilla/interrupts.hpp"
 #include "apps/flotilla/options.hpp"
 #include "apps/flotilla/progress.hpp"
 #include "apps/flotilla/sweep_command.hpp"
 #include "framework/engine/error.hpp"
 #include "framework/engine/registry.hpp"
 #include "framework/io/describe.hpp"
+#include "framework/io/run_output.hpp"
 #include "framework/studies/comparison.hpp"
 #include "framework/studies/run_directory.hpp"
 
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-
-extern "C" void on_signal(int) {
-  g_interrupted.store(true);
-}
 
 int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
                 const flotilla::RunLimits& limits, const std::string& out_dir) {
   flotilla::LoadedDiagram diagram = flotilla::load_diagram(d.diagram, d.load_options());
   flotilla::SolverSettings settings = diagram.solver;
   s.apply(settings);
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>* interrupted = flotilla::cli::catch_interrupts();
   flotilla::check_run_limits(diagram, settings, limits, flotilla::command_line_option);
   flotilla::RunResult result;
   {
     flotilla::cli::ProgressBar bar(settings.start_time, settings.final_time);  // ends its line
     flotilla::RunOptions options;
     options.progress = [&](double t) { bar.update(t); };
-    options.interrupt = &g_interrupted;
+    options.interrupt = interrupted;
     result = flotilla::run_to_directory(diagram, settings, out_dir, options, limits);
   }
   const auto& st = result.stats;
@@ -45,9 +41,13 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
   std::cout << "flotilla: " << to_string(result.status) << " at t = " << result.end_time << ": "
             << st.steps << " steps, " << st.rhs_evaluations << " right-hand sides, "
             << st.discrete_hits << " sample hits, " << st.output_rows << " rows, "
-            << st.wall_seconds << " s\n"
-            << "flotilla: wrote " << out_dir << "/signals.csv and " << out_dir << "/run.json\n";
-  if (result.status != flotilla::RunResult::Status::kCompleted) {
+            << st.wall_seconds << " s\n";
+  // Only a completed run replaces the folder's signals.csv and run.json.
+  const bool completed = result.status == flotilla::RunResult::Status::kCompleted;
+  const std::string suffix = completed ? "" : ".partial";
+  std::cout << "flotilla: wrote " << out_dir << "/signals.csv" << suffix << " and " << out_dir
+            << "/run.json" << suffix << "\n";
+  if (!completed) {
     std::cerr << "flotilla: error: " << d.diagram << ": " << result.message << "\n";
     return 2;
   }
@@ -91,8 +91,7 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
         "adaptation=pndsc,ndsc");
   request.fixed = fixed.load_options();
   request.adjust_solver = [&](flotilla::SolverSettings& settings) { s.apply(settings); };
-  std::signal(SIGINT, on_signal);
-  std::signal(SIGTERM, on_signal);
+  const std::atomic<bool>* interrupted = flotilla::cli::catch_interrupts();
   std::vector<std::unique_ptr<flotilla::cli::ProgressBar>> bars;
   request.run_options = [&](const std::string& choice, const flotilla::SolverSettings& settings) {
     std::cout << "flotilla: running " << request.variant << " = " << choice << "\n" << std::flush;
@@ -102,7 +101,7 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
     flotilla::RunOptions options;
     auto* bar = bars.back().get();
     options.progress = [bar](double t) { bar->update(t); };
-    options.interrupt = &g_interrupted;
+    options.interrupt = interrupted;
     return options;
   };
   const flotilla::ComparisonResult result = flotilla::run_comparison(request);
@@ -153,9 +152,25 @@ int blocks_command(const std::string& only) {
   return 0;
 }
 
-}  // namespace
+// Every command's printing reaches standard output or the command fails: a full device
+// (`> /dev/full`) would otherwise lose it with exit code 0.
+int check_standard_output(int code) {
+  // A write that failed earlier left the stream bad and errno at its reason.
+  int error = errno;
+  bool failed = !std::cout || std::ferror(stdout) != 0;
+  if (!failed) {
+    errno = 0;
+    std::cout.flush();
+    failed = !std::cout || std::fflush(stdout) != 0 || std::ferror(stdout) != 0;
+    error = errno;
+  }
+  if (!failed) return code;
+  std::cerr << "flotilla: error: cannot write to standard output"
+            << (error != 0 ? std::string(": ") + std::strerror(error) : std::string()) << "\n";
+  return 2;
+}
 
-int main(int argc, char** argv) {
+int flotilla_main(int argc, char** argv) {
   CLI::App app{"flotilla: block-diagram simulation with CVODE, from JSON diagram files"};
   app.require_subcommand(1);
 
@@ -240,9 +255,7 @@ int main(int argc, char** argv) {
       if (dot_path.empty()) {
         std::cout << dot;
       } else {
-        std::ofstream out(dot_path);
-        out << dot;
-        if (!out) throw flotilla::Error("cannot write '" + dot_path + "'");
+        flotilla::write_file(dot_path, dot);  // in place: -o may name a device
       }
       return 0;
     }
@@ -259,4 +272,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  return check_standard_output(flotilla_main(argc, argv));
 }

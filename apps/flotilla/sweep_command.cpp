@@ -5,9 +5,12 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 
 #include "apps/flotilla/case_distribution.hpp"
+#include "apps/flotilla/interrupts.hpp"
 #include "framework/engine/error.hpp"
+#include "framework/io/output_lock.hpp"
 #include "framework/studies/sweep_report.hpp"
 #include "framework/studies/sweep_runner.hpp"
 #include "framework/studies/sweep_spec.hpp"
@@ -31,6 +34,39 @@ void SweepOptions::add_to(CLI::App& app) {
 
 namespace {
 
+// Rank 0 locks DIR (OutputLock: a second sweep into it is refused); every rank learns
+// whether it could, so that none starts on a folder another sweep is using.
+std::optional<OutputLock> lock_output(const std::string& out, CaseDistribution& ranks) {
+  std::optional<OutputLock> lock;
+  std::string refused;
+  if (ranks.rank() == 0) {
+    try {
+      lock.emplace(out);
+    } catch (const Error& e) {
+      refused = e.what();
+    }
+  }
+  if (!ranks.all(refused.empty()))
+    throw Error(refused.empty() ? "the output directory '" + out + "' is in use" : refused);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);  // the other ranks' view of it
+  if (ranks.rank() == 0)                         // what an earlier sweep that did not complete left
+    for (const char* stale : {"cases.csv.partial", "sweep.json.partial"})
+      std::filesystem::remove(std::filesystem::path(out) / stale, ec);
+  return lock;
+}
+
+void print_case(const SweepOptions& options, const SweepSpec& spec, const SweepCase& c,
+                std::size_t count, const CaseDistribution& ranks, const CaseResult& r) {
+  if (options.quiet) return;
+  std::cerr << "flotilla sweep: case " << c.index + 1 << "/" << count
+            << (ranks.size() > 1 ? " (rank " + std::to_string(ranks.rank()) + ")" : "") << ": "
+            << (c.group_key().empty() ? "" : c.group_key() + " ")
+            << (c.seed ? spec.seed_parameter + "=" + std::to_string(*c.seed) + " " : "")
+            << (r.completed ? "completed" : "FAILED: " + r.message) << " in " << r.wall_seconds
+            << " s\n";
+}
+
 int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
   const auto start = std::chrono::steady_clock::now();
   SweepSpec spec = load_sweep(options.file);
@@ -38,35 +74,45 @@ int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
   if (options.seeds) spec.seed_count = *options.seeds;
   const std::vector<SweepCase> cases = expand_cases(spec);
   SweepRunner runner(spec, cases.front(), options.limits.limits, options.max_blocks);
+  const std::optional<OutputLock> lock = lock_output(options.out, ranks);
 
   // Each rank appends its finished cases to a file of its own as it goes: what a sweep
-  // that is stopped midway has done is kept (DIR/cases.rank<K>.partial.jsonl).
-  std::filesystem::create_directories(options.out);
-  const std::filesystem::path partial =
-      std::filesystem::path(options.out) /
-      ("cases.rank" + std::to_string(ranks.rank()) + ".partial.jsonl");
+  // that is stopped midway has done is kept (DIR/cases.rank<K>.partial.jsonl). SIGINT,
+  // SIGTERM and SIGHUP stop the case running and the sweep.
+  const std::string partial = (std::filesystem::path(options.out) /
+                               ("cases.rank" + std::to_string(ranks.rank()) + ".partial.jsonl"))
+                                  .string();
   std::ofstream progress(partial, std::ios::trunc);
+  RunOptions run_options;
+  run_options.interrupt = catch_interrupts();
   std::vector<CaseResult> local;
   for (const SweepCase& c : cases) {
     if (!ranks.owns(c.index)) continue;
-    local.push_back(runner.run(c));
-    const CaseResult& r = local.back();
-    progress << to_json(r).dump() << "\n" << std::flush;
-    if (!options.quiet)
-      std::cerr << "flotilla sweep: case " << c.index + 1 << "/" << cases.size()
-                << (ranks.size() > 1 ? " (rank " + std::to_string(ranks.rank()) + ")" : "") << ": "
-                << (c.group_key().empty() ? "" : c.group_key() + " ")
-                << (c.seed ? spec.seed_parameter + "=" + std::to_string(*c.seed) + " " : "")
-                << (r.completed ? "completed" : "FAILED: " + r.message) << " in " << r.wall_seconds
-                << " s\n";
+    if (run_options.interrupt->load()) break;
+    CaseResult r = runner.run(c, run_options);
+    if (r.interrupted) break;
+    local.push_back(std::move(r));
+    progress << to_json(local.back()).dump() << "\n" << std::flush;
+    if (!progress) throw Error("cannot write '" + partial + "'");
+    print_case(options, spec, c, cases.size(), ranks, local.back());
   }
   progress.close();
+  if (!progress) throw Error("cannot write '" + partial + "'");
+  const bool complete = ranks.all(!run_options.interrupt->load());
   std::vector<CaseResult> all = ranks.gather(std::move(local));
   if (ranks.rank() == 0) {
     SweepRunInfo info;
     info.ranks = ranks.size();
     info.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (!complete) {
+      write_interrupted_sweep_outputs(options.out, spec, cases, all, info);
+      std::cerr << "flotilla: error: sweep " << options.file << " interrupted after " << all.size()
+                << " of " << cases.size() << " cases: wrote " << options.out
+                << "/cases.csv.partial and sweep.json.partial (the previous complete sweep's "
+                   "files, if any, are untouched)\n";
+      return 2;
+    }
     write_sweep_outputs(options.out, spec, cases, all, info);
     long failed = 0;
     for (const CaseResult& r : all) failed += r.completed ? 0 : 1;
@@ -79,6 +125,7 @@ int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
       std::cerr << "flotilla: warning: " << failed
                 << " case(s) failed; their reasons are in cases.csv\n";
   }
+  if (!complete) return 2;
   std::filesystem::remove(partial);
   return 0;
 }

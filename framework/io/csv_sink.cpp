@@ -1,6 +1,8 @@
 #include "framework/io/csv_sink.hpp"
 
+#include <cerrno>
 #include <charconv>
+#include <cstring>
 
 #include "framework/engine/error.hpp"
 
@@ -14,11 +16,11 @@ void append_number(std::string& out, double x) {
 
 CsvSink::CsvSink(const std::string& path)
     : out_(path, std::ios::binary | std::ios::trunc), path_(path) {
-  if (!out_) throw Error("cannot write '" + path + "'");
+  if (!out_) fail();
 }
 
 CsvSink::~CsvSink() {
-  out_.flush();
+  if (out_.is_open()) out_.flush();
 }
 
 void CsvSink::begin(const std::vector<std::string>& columns) {
@@ -42,9 +44,22 @@ void CsvSink::row(double time, std::span<const double> values) {
 }
 
 void CsvSink::flush() {
+  errno = 0;
   out_.flush();
   rows_since_flush_ = 0;
-  if (!out_) throw Error("writing '" + path_ + "' failed");
+  if (!out_) fail();
+}
+
+void CsvSink::close() {
+  errno = 0;
+  out_.close();
+  if (!out_) fail();
+}
+
+void CsvSink::fail() const {
+  const int error = errno;
+  throw Error("cannot write '" + path_ + "'" +
+              (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
 }
 
 }  // namespace flotilla

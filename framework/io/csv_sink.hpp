@@ -9,7 +9,8 @@ namespace flotilla {
 // Writes "time,<columns>" then one row per output time, each number in the
 // shortest form that reads back to the same double (std::to_chars), so that a
 // file is byte-identical across runs and loses no precision. Rows are flushed
-// regularly, so that a run that fails midway keeps what it logged.
+// regularly, so that a run that fails midway keeps what it logged; a write that fails
+// (a full disk) throws Error naming the file.
 class CsvSink final : public SignalSink {
  public:
   explicit CsvSink(const std::string& path);
@@ -17,8 +18,12 @@ class CsvSink final : public SignalSink {
   void begin(const std::vector<std::string>& columns) override;
   void row(double time, std::span<const double> values) override;
   void flush() override;
+  // Flushes and closes the file; throws Error if anything could not be written.
+  void close();
 
  private:
+  [[noreturn]] void fail() const;
+
   std::ofstream out_;
   std::string path_;
   std::string line_;

@@ -1,5 +1,7 @@
 #include "framework/io/run_output.hpp"
 
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 
@@ -66,12 +68,26 @@ void move_into_place(const std::string& from, const std::string& to) {
   if (ec) throw Error("cannot move '" + from + "' to '" + to + "': " + ec.message());
 }
 
+void write_file(const std::string& path, const std::string& text) {
+  errno = 0;
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (out) out << text;
+  if (out) out.close();
+  if (!out) {
+    const int error = errno;
+    throw Error("cannot write '" + path + "'" +
+                (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
+  }
+}
+
 void write_file_atomically(const std::string& path, const std::string& text) {
   const std::string partial = path + ".partial";
-  {
-    std::ofstream out(partial, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out) throw Error("cannot write '" + partial + "'");
+  try {
+    write_file(partial, text);
+  } catch (const Error&) {
+    std::error_code ec;
+    fs::remove(partial, ec);  // half a file is no use to anyone
+    throw;
   }
   move_into_place(partial, path);
 }

@@ -8,6 +8,9 @@
 
 namespace flotilla {
 
+// Writes `text` to `path` (replacing it), flushed and closed: throws Error naming the path
+// and the reason (a full disk, say) if any of it fails.
+void write_file(const std::string& path, const std::string& text);
 // Writes `text` to `path` through `path.partial`, moved into place when complete, so that
 // a reader never sees half a file. Throws Error if it cannot.
 void write_file_atomically(const std::string& path, const std::string& text);

@@ -2,12 +2,13 @@
 
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <sstream>
 
 #include "framework/engine/error.hpp"
 #include "framework/io/json_file.hpp"
+#include "framework/io/output_lock.hpp"
+#include "framework/io/run_output.hpp"
 #include "framework/io/user_files.hpp"
 #include "framework/studies/figures.hpp"
 #include "framework/studies/run_directory.hpp"
@@ -27,12 +28,6 @@ std::string cell(const Json& v) {
   return v.dump();
 }
 
-void write_text(const std::string& path, const std::string& text) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out << text;
-  if (!out) throw Error("cannot write '" + path + "'");
-}
-
 // Each choice names its folder DIR/<choice>/: one rule for such names (no "../x", "/x", "."
 // or "a/b"), and no choice twice (two runs into one folder).
 void check_choices(const ComparisonRequest& request) {
@@ -45,6 +40,67 @@ void check_choices(const ComparisonRequest& request) {
                                      "' is given twice (each choice is run once, into "
                                      "DIR/<choice>/)");
   }
+}
+
+// Loads every choice first, so that an unknown variant or choice, or a run beyond the
+// limits, fails before any run.
+std::vector<LoadedDiagram> load_choices(const ComparisonRequest& request) {
+  std::vector<LoadedDiagram> diagrams;
+  for (const auto& choice : request.choices) {
+    LoadOptions options = request.fixed;
+    options.variants[request.variant] = choice;
+    diagrams.push_back(load_diagram(request.diagram, options));
+    SolverSettings settings = diagrams.back().solver;
+    if (request.adjust_solver) request.adjust_solver(settings);
+    check_run_limits(diagrams.back(), settings, request.limits, command_line_option);
+  }
+  return diagrams;
+}
+
+// comparison.md up to its runs: the title, the diagram and its fixed settings, the metrics.
+std::string comparison_intro(const ComparisonRequest& request, const LoadedDiagram& first,
+                             const std::map<std::string, Json>& metrics) {
+  std::ostringstream md;
+  md << "# " << (first.name.empty() ? request.diagram : first.name) << ": " << request.variant
+     << " = ";
+  for (std::size_t i = 0; i < request.choices.size(); ++i)
+    md << (i ? ", " : "") << request.choices[i];
+  md << "\n\nDiagram `" << request.diagram << "`";
+  for (const auto& [k, v] : request.fixed.variants) md << ", " << k << " = " << v;
+  for (const auto& [k, v] : request.fixed.parameters) md << ", " << k << " = " << v.dump();
+  md << ". Each run is in `<choice>/`: `signals.csv`, `run.json`, `metrics.json`.\n\n";
+  if (!first.metrics.empty()) {
+    md << "## Metrics\n\n" << comparison_table(first.metrics, request.choices, metrics);
+    bool described = false;
+    for (const auto& m : first.metrics)
+      if (!m.description.empty()) {
+        if (!described) md << "\n";
+        described = true;
+        md << "- `" << m.name << "`: " << m.description << "\n";
+      }
+  }
+  return md.str();
+}
+
+// Writes DIR/comparison.md and comparison.json (the latter moved last); returns the table's
+// path. A comparison with a run that did not complete leaves them marked partial
+// (comparison.md.partial, ...), next to the previous complete comparison's (untouched).
+std::string write_comparison_files(const std::string& directory, const std::string& table,
+                                   const Json& summary, bool complete) {
+  const fs::path dir(directory);
+  if (!complete) {
+    const std::string path = (dir / "comparison.md.partial").string();
+    write_file(path, table);
+    write_file((dir / "comparison.json.partial").string(), summary.dump(2) + "\n");
+    return path;
+  }
+  const std::string path = (dir / "comparison.md").string();
+  write_file_atomically(path, table);
+  write_file_atomically((dir / "comparison.json").string(), summary.dump(2) + "\n");
+  std::error_code ec;  // what an earlier interrupted comparison left
+  for (const char* stale : {"comparison.md.partial", "comparison.json.partial"})
+    fs::remove(dir / stale, ec);
+  return path;
 }
 
 }  // namespace
@@ -103,16 +159,11 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
     throw DiagramError("compare: --variant " + request.variant +
                        "=a,b needs at least two choices to compare");
   check_choices(request);
-  // Load every choice first, so that an unknown variant or choice fails before any run.
-  std::vector<LoadedDiagram> diagrams;
-  for (const auto& choice : request.choices) {
-    LoadOptions options = request.fixed;
-    options.variants[request.variant] = choice;
-    diagrams.push_back(load_diagram(request.diagram, options));
-    SolverSettings settings = diagrams.back().solver;
-    if (request.adjust_solver) request.adjust_solver(settings);
-    check_run_limits(diagrams.back(), settings, request.limits, command_line_option);
-  }
+  const std::vector<LoadedDiagram> diagrams = load_choices(request);
+  const OutputLock lock(request.directory);  // a second comparison into it is refused
+  std::error_code ec;  // what an earlier comparison that did not complete left
+  for (const char* stale : {"comparison.md.partial", "comparison.json.partial"})
+    fs::remove(fs::path(request.directory) / stale, ec);
   ComparisonResult result;
   std::map<std::string, std::string> logs;
   Json summary = Json::object();
@@ -136,6 +187,7 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
           << cell(Json(st.wall_seconds)) << " |\n";
     if (run.status != RunResult::Status::kCompleted) {
       result.all_completed = false;
+      if (run.status == RunResult::Status::kInterrupted) break;  // the later choices not run
       continue;
     }
     if (!d.metrics.empty()) {
@@ -145,25 +197,7 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
     }
   }
   std::ostringstream md;
-  md << "# " << (diagrams[0].name.empty() ? request.diagram : diagrams[0].name) << ": "
-     << request.variant << " = ";
-  for (std::size_t i = 0; i < request.choices.size(); ++i)
-    md << (i ? ", " : "") << request.choices[i];
-  md << "\n\nDiagram `" << request.diagram << "`";
-  for (const auto& [k, v] : request.fixed.variants) md << ", " << k << " = " << v;
-  for (const auto& [k, v] : request.fixed.parameters) md << ", " << k << " = " << v.dump();
-  md << ". Each run is in `<choice>/`: `signals.csv`, `run.json`, `metrics.json`.\n\n";
-  if (!diagrams[0].metrics.empty()) {
-    md << "## Metrics\n\n"
-       << comparison_table(diagrams[0].metrics, request.choices, result.metrics);
-    bool described = false;
-    for (const auto& m : diagrams[0].metrics)
-      if (!m.description.empty()) {
-        if (!described) md << "\n";
-        described = true;
-        md << "- `" << m.name << "`: " << m.description << "\n";
-      }
-  }
+  md << comparison_intro(request, diagrams[0], result.metrics);
   md << "\n## Runs\n\n" << stats.str();
   if (request.figures && result.all_completed && diagrams[0].figures.contains(request.variant)) {
     result.figure_paths =
@@ -172,9 +206,8 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
     for (const auto& p : result.figure_paths)
       md << "- `" << fs::relative(p, request.directory).string() << "`\n";
   }
-  result.table_path = (fs::path(request.directory) / "comparison.md").string();
-  write_text(result.table_path, md.str());
-  write_text((fs::path(request.directory) / "comparison.json").string(), summary.dump(2) + "\n");
+  result.table_path =
+      write_comparison_files(request.directory, md.str(), summary, result.all_completed);
   return result;
 }
 

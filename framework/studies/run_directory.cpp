@@ -7,6 +7,7 @@
 #include "framework/engine/error.hpp"
 #include "framework/io/csv_sink.hpp"
 #include "framework/io/csv_table.hpp"
+#include "framework/io/output_lock.hpp"
 #include "framework/io/run_output.hpp"
 #include "framework/studies/metrics.hpp"
 
@@ -36,37 +37,62 @@ void check_run_limits(const LoadedDiagram& diagram, const SolverSettings& settin
   }
 }
 
+namespace {
+
+// Moves a complete run's files over the previous run's: the log, the metrics (or, without
+// them, the previous run's metrics.json is removed), and run.json last, so that a folder's
+// run.json is always that of a complete run whose files are all in place. Until then the
+// previous run's files are untouched.
+void publish_complete_run(const fs::path& dir, bool with_metrics) {
+  const auto path = [&](const char* name) { return (dir / name).string(); };
+  move_into_place(path("signals.csv.partial"), path("signals.csv"));
+  if (with_metrics) {
+    move_into_place(path("metrics.json.partial"), path("metrics.json"));
+  } else {
+    std::error_code ec;
+    fs::remove(path("metrics.json"), ec);
+  }
+  move_into_place(path("run.json.partial"), path("run.json"));
+}
+
+}  // namespace
+
 RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& settings,
                            const std::string& directory, const RunOptions& options,
                            const RunLimits& limits) {
   check_run_limits(diagram, settings, limits, command_line_option);
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec) throw Error("cannot create output directory '" + directory + "': " + ec.message());
+  const OutputLock lock(directory);  // creates it; a second run into it is refused
   const std::vector<LogColumn> columns = resolve_log(diagram.system, diagram.log);
   Simulator simulator(diagram.system, settings);
-  // Every file is written under a temporary name and moved into place when complete, so
-  // that a reader never sees half a file (a failed or interrupted run's log is complete
-  // up to where the run stopped).
+  // The new run writes DIR/signals.csv.partial as it goes and DIR/run.json.partial (and
+  // metrics.json.partial) at the end; only a completed run moves them over the previous
+  // run's files, which stay untouched until then. A failed or interrupted run (or one
+  // killed) leaves its files marked partial next to them.
   const fs::path dir(directory);
-  for (const char* stale : {"signals.csv", "run.json", "metrics.json"}) fs::remove(dir / stale, ec);
-  const std::string signals = (dir / "signals.csv").string();
+  std::error_code ec;  // what an earlier run that did not complete left describes that run
+  for (const char* stale : {"run.json.partial", "metrics.json.partial"})
+    fs::remove(dir / stale, ec);
+  const std::string signals_partial = (dir / "signals.csv.partial").string();
   RunResult result;
   MemorySink memory;  // the log the metrics read, kept only when there are metrics
   {
-    CsvSink csv(signals + ".partial");
+    CsvSink csv(signals_partial);
     if (diagram.metrics.empty()) {
       result = simulator.run(columns, csv, options);
     } else {
       TeeSink both(csv, memory);
       result = simulator.run(columns, both, options);
     }
+    csv.close();
   }
-  move_into_place(signals + ".partial", signals);
-  write_json_file((dir / "run.json").string(), run_report(diagram, settings, result));
-  if (result.status == RunResult::Status::kCompleted && !diagram.metrics.empty())
-    write_json_file((dir / "metrics.json").string(),
-                    compute_metrics(diagram.metrics, table_of(memory)));
+  write_file((dir / "run.json.partial").string(),
+             run_report(diagram, settings, result).dump(2) + "\n");
+  if (result.status != RunResult::Status::kCompleted) return result;
+  const bool with_metrics = !diagram.metrics.empty();
+  if (with_metrics)
+    write_file((dir / "metrics.json.partial").string(),
+               compute_metrics(diagram.metrics, table_of(memory)).dump(2) + "\n");
+  publish_complete_run(dir, with_metrics);
   return result;
 }
 

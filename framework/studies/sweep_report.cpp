@@ -186,6 +186,25 @@ void write_sweep_outputs(const std::string& directory, const SweepSpec& spec,
                     {"ranks", info.ranks},          {"wall_seconds", info.wall_seconds},
                     {"case_seconds", case_seconds}, {"steps", steps}};
   write_file_atomically((dir / "sweep.json").string(), run.dump(2) + "\n");
+  for (const char* stale : {"cases.csv.partial", "sweep.json.partial"}) fs::remove(dir / stale, ec);
+}
+
+void write_interrupted_sweep_outputs(const std::string& directory, const SweepSpec& spec,
+                                     const std::vector<SweepCase>& cases,
+                                     const std::vector<CaseResult>& results,
+                                     const SweepRunInfo& info) {
+  std::vector<SweepCase> done;
+  for (const CaseResult& r : results) done.push_back(cases.at(static_cast<std::size_t>(r.index)));
+  const fs::path dir(directory);
+  write_file((dir / "cases.csv.partial").string(), cases_csv(spec, done, results));
+  const Json run = {{"sweep", spec.file},
+                    {"diagram", spec.diagram},
+                    {"status", "interrupted"},
+                    {"cases", cases.size()},
+                    {"cases_done", done.size()},
+                    {"ranks", info.ranks},
+                    {"wall_seconds", info.wall_seconds}};
+  write_file((dir / "sweep.json.partial").string(), run.dump(2) + "\n");
 }
 
 }  // namespace flotilla

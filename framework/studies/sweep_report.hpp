@@ -25,9 +25,18 @@ Json sweep_summary(const SweepSpec& spec, const std::vector<SweepCase>& cases,
                    const std::vector<CaseResult>& results);
 std::string summary_markdown(const SweepSpec& spec, const Json& summary);
 
-// Writes the four files into `directory` (each through a .partial file moved into place).
+// Writes the four files into `directory` (each through a .partial file moved into place,
+// sweep.json last), and removes what an interrupted sweep left there (below).
 void write_sweep_outputs(const std::string& directory, const SweepSpec& spec,
                          const std::vector<SweepCase>& cases,
                          const std::vector<CaseResult>& results, const SweepRunInfo& info);
+
+// For a sweep that was interrupted: DIR/cases.csv.partial (the cases done, `results`, in
+// case order) and DIR/sweep.json.partial (status "interrupted", how many cases were done),
+// next to the previous complete sweep's files, which stay untouched.
+void write_interrupted_sweep_outputs(const std::string& directory, const SweepSpec& spec,
+                                     const std::vector<SweepCase>& cases,
+                                     const std::vector<CaseResult>& results,
+                                     const SweepRunInfo& info);
 
 }  // namespace flotilla

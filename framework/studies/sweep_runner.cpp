@@ -187,7 +187,7 @@ LoadedDiagram& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh)
   return it->second;
 }
 
-CaseResult SweepRunner::run(const SweepCase& c) {
+CaseResult SweepRunner::run(const SweepCase& c, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   CaseResult result;
   result.index = c.index;
@@ -199,8 +199,9 @@ CaseResult SweepRunner::run(const SweepCase& c) {
                      [this](const std::string& k) { return sweep_setting(k); });
     Simulator sim(d.system, settings);
     MemorySink sink;
-    const RunResult run = sim.run(resolve_log(d.system, d.log), sink);
+    const RunResult run = sim.run(resolve_log(d.system, d.log), sink, options);
     result.steps = run.stats.steps;
+    result.interrupted = run.status == RunResult::Status::kInterrupted;
     if (run.status != RunResult::Status::kCompleted) {
       result.message = run.message;
     } else {

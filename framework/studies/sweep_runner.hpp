@@ -13,6 +13,7 @@
 
 #include "framework/engine/run_limits.hpp"
 #include "framework/engine/run_stats.hpp"
+#include "framework/engine/simulator.hpp"
 #include "framework/io/json_loader.hpp"
 #include "framework/studies/sweep_spec.hpp"
 
@@ -25,6 +26,7 @@ struct CaseResult {
   std::vector<std::pair<std::string, double>> metrics;  // flattened: "wdot_L2[vessel 1]" -> value
   long steps = 0;
   double wall_seconds = 0.0;
+  bool interrupted = false;  // stopped by RunOptions::interrupt: not a result (not sent)
 };
 
 // For sending results between MPI ranks.
@@ -42,7 +44,8 @@ class SweepRunner {
 
   // Runs one case. Never throws for a case's own failure (a solver failure, parameters
   // that change the structure, a metric that cannot be computed): the result says why.
-  CaseResult run(const SweepCase& c);
+  // `options.interrupt` stops the case's run (the result is then `interrupted`).
+  CaseResult run(const SweepCase& c, const RunOptions& options = {});
 
  private:
   LoadOptions options_for(const SweepCase& c) const;

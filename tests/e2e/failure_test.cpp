@@ -1,8 +1,10 @@
 // A run whose solver fails midway stops with a clear message and exit code 2, and
-// keeps every row it logged until then.
+// keeps every row it logged until then (in signals.csv.partial and run.json.partial: only a
+// completed run is signals.csv and run.json).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -35,7 +37,7 @@ TEST(SolverFailure, FiniteEscapeKeepsTheLoggedRowsAndReportsTheTime) {
   EXPECT_NE(r.err.find("flotilla: error:"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("solver failed at t = 0.99"), std::string::npos) << r.err;
 
-  const Csv csv = read_csv(dir + "/out/signals.csv");
+  const Csv csv = read_csv(dir + "/out/signals.csv.partial");
   ASSERT_GT(csv.rows(), 90u);
   const auto& t = csv.at("time");
   const auto& x = csv.at("x");
@@ -46,11 +48,13 @@ TEST(SolverFailure, FiniteEscapeKeepsTheLoggedRowsAndReportsTheTime) {
   for (std::size_t i = 0; i < t.size(); ++i)
     EXPECT_NEAR(x[i], 1.0 / (1.0 - t[i]), (t[i] <= 0.9 ? 1e-5 : 1e-3) * x[i]) << "t = " << t[i];
 
-  const auto report = nlohmann::json::parse(read_file(dir + "/out/run.json"));
+  const auto report = nlohmann::json::parse(read_file(dir + "/out/run.json.partial"));
   EXPECT_EQ(report["status"], "failed");
   EXPECT_NE(report["message"].get<std::string>().find("solver failed"), std::string::npos);
   EXPECT_GT(report["end_time"].get<double>(), 0.99);
   EXPECT_LT(report["end_time"].get<double>(), 1.0);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/signals.csv"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/run.json"));
 }
 
 }  // namespace

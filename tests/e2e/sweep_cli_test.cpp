@@ -42,7 +42,9 @@ std::vector<std::string> listing(const std::string& dir) {
   return names;
 }
 
-const std::vector<std::string> kOutputs = {"cases.csv", "summary.json", "summary.md", "sweep.json"};
+// The four outputs and the lock file, which stays (framework/io/output_lock.hpp).
+const std::vector<std::string> kOutputs = {".flotilla.lock", "cases.csv", "summary.json",
+                                           "summary.md", "sweep.json"};
 
 // Lines of cases.csv split at every comma: a quoted field with commas (a failure message)
 // comes in pieces, of which the tests look at the first only.
