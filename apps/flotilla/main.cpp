@@ -155,9 +155,10 @@ int blocks_command(const std::string& only) {
 // Every command's printing reaches standard output or the command fails: a full device
 // (`> /dev/full`) would otherwise lose it with exit code 0.
 int check_standard_output(int code) {
-  // A write that failed earlier left the stream bad and errno at its reason.
-  int error = errno;
+  // A write that failed earlier left the stream bad (its reason is long gone from errno);
+  // else the last flush tells.
   bool failed = !std::cout || std::ferror(stdout) != 0;
+  int error = 0;
   if (!failed) {
     errno = 0;
     std::cout.flush();
