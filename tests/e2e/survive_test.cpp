@@ -45,6 +45,16 @@ std::size_t file_size_or_zero(const std::string& path) {
   return ec ? 0 : static_cast<std::size_t>(size);
 }
 
+// The rows of a CSV log; a killed run may have written its last row only in part (the
+// kernel took what the stream had buffered), so that row is dropped when `killed`.
+std::size_t csv_rows(const std::string& path, bool killed) {
+  std::string text = read_file(path);
+  if (killed && !text.empty() && text.back() != '\n') text.erase(text.rfind('\n') + 1);
+  const std::string whole = temp_dir("survive_rows") + "/rows.csv";
+  std::ofstream(whole) << text;
+  return read_csv(whole).rows();  // throws on a short row anywhere else
+}
+
 std::size_t lines_of(const std::string& path) {
   if (!fs::exists(path)) return 0;
   const std::string text = read_file(path);
@@ -153,7 +163,7 @@ Command run_command() {
             return file_size_or_zero(out + "/signals.csv.partial") > 64 * 1024;
           },
           [](const std::string& out, bool killed) {
-            EXPECT_GT(read_csv(out + "/signals.csv.partial").rows(), 256u);
+            EXPECT_GT(csv_rows(out + "/signals.csv.partial", killed), 256u);
             if (killed) {  // no time to say so
               EXPECT_FALSE(fs::exists(out + "/run.json.partial"));
               return;
@@ -176,7 +186,7 @@ Command compare_command() {
         return file_size_or_zero(out + "/step/signals.csv.partial") > 64 * 1024;
       },
       [](const std::string& out, bool killed) {
-        EXPECT_GT(read_csv(out + "/step/signals.csv.partial").rows(), 256u);
+        EXPECT_GT(csv_rows(out + "/step/signals.csv.partial", killed), 256u);
         if (killed) return;
         const json report = json::parse(read_file(out + "/step/run.json.partial"));
         EXPECT_EQ(report["status"], "interrupted");
