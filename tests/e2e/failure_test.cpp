@@ -74,7 +74,7 @@ TEST(SolverFailure, FiniteEscapeSaysTheSolutionGrowsWithoutBoundAndWhichState) {
       << r.err;
   EXPECT_NE(r.err.find("'x' (" + diagram + ": /blocks/0) is "), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("(1 at t = 0)"), std::string::npos) << r.err;
-  const auto report = nlohmann::json::parse(read_file(dir + "/out/run.json"));
+  const auto report = nlohmann::json::parse(read_file(dir + "/out/run.json.partial"));
   EXPECT_EQ(report["solver"]["min_step"].get<double>(), 0.0);  // the automatic rule
   // BDF's own solution escapes a little before the true one (x is 1e11 where
   // 1 / (1 - t) is 2e6), within 1e-5 of the singularity.
