@@ -8,12 +8,12 @@ std::string SourceLocation::text() const {
   return file + ": " + pointer;
 }
 
-DiagramError::DiagramError(const std::string& message) : Error(message), message_(message) {
+DiagramError::DiagramError(const std::string& message) : Error(message), message_(Error::what()) {
   compose();
 }
 
 DiagramError::DiagramError(SourceLocation where, const std::string& message)
-    : Error(message), location_(std::move(where)), message_(message) {
+    : Error(message), location_(std::move(where)), message_(Error::what()) {
   compose();
 }
 
@@ -28,10 +28,14 @@ void DiagramError::locate_if_unlocated(SourceLocation where) {
   compose();
 }
 
+// The location and the instances are escaped as the message is (a path or a JSON key may
+// hold any character); the lines of the instances stay lines.
 void DiagramError::compose() {
-  text_ = location_ && !location_->empty() ? location_->text() + ": " + message_ : message_;
+  text_ = location_ && !location_->empty() ? message_text(location_->text()) + ": " + message_
+                                           : message_;
   for (const auto& frame : instances_)
-    text_ += "\n  in subsystem instance '" + frame.instance + "' (" + frame.declared.text() + ")";
+    text_ += "\n  in subsystem instance '" + shown(frame.instance) + "' (" +
+             message_text(frame.declared.text()) + ")";
 }
 
 }  // namespace flotilla

@@ -4,17 +4,22 @@
 // Every error a user can cause (a bad file, bad wiring, a failed solve) is an
 // exception derived from flotilla::Error, whose message already names where the
 // problem is (file, JSON path, block and port) and what was expected. The
-// command line catches Error, prints what(), and exits with code 2.
+// command line catches Error, prints what(), and exits with code 2. A message's
+// control characters and invalid UTF-8 are escaped and its overlong words shortened
+// (message_text, framework/engine/message_text.hpp), whatever names it quotes.
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "framework/engine/message_text.hpp"
+
 namespace flotilla {
 
 class Error : public std::runtime_error {
  public:
-  using std::runtime_error::runtime_error;
+  explicit Error(const std::string& message) : std::runtime_error(message_text(message)) {}
+  explicit Error(const char* message) : Error(std::string(message)) {}
 };
 
 // Where in the diagram's files something was declared: a file and a JSON pointer into it

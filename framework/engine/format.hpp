@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/engine/message_text.hpp"
+
 namespace flotilla {
 
 inline std::string format_number(double x) {
@@ -17,11 +19,11 @@ inline std::string format_number(double x) {
   return std::string(buffer, end);
 }
 
-// "a, b, c" (or with another separator); "none" for an empty list.
+// "a, b, c" (or with another separator) for a message; "none" for an empty list. Each
+// name is shown escaped and, when long, shortened, and a long list ends in "... and N more"
+// (shown_list, message_text.hpp).
 inline std::string join_or_none(const std::vector<std::string>& items, const char* sep = ", ") {
-  std::string out;
-  for (const auto& s : items) out += (out.empty() ? "" : sep) + s;
-  return out.empty() ? "none" : out;
+  return shown_list(items, sep);
 }
 
 // A double-quoted string with '"' and '\\' escaped by '\\': a Graphviz ID and a gnuplot

@@ -72,7 +72,7 @@ std::string join_names(const std::vector<ParamDoc>& params) {
 std::string Registry::unknown_type_message(const std::string& type_name) const {
   std::vector<std::string> known;
   for (const auto& [name, t] : types_) known.push_back(name);
-  return "unknown block type '" + type_name + "' (known types: " + join_or_none(known) +
+  return "unknown block type '" + shown(type_name) + "' (known types: " + join_or_none(known) +
          "; `flotilla blocks` lists them)";
 }
 
@@ -83,7 +83,7 @@ std::unique_ptr<Block> Registry::make(const std::string& type_name, const Params
     bool known = false;
     for (const auto& p : type->params) known = known || p.name == key;
     if (!known)
-      throw DiagramError(params.where() + "/" + key + ": unknown parameter '" + key +
+      throw DiagramError(params.where() + "/" + key + ": unknown parameter '" + shown(key) +
                          "' for block type " + type_name +
                          " (it takes: " + join_names(type->params) + ")");
   }

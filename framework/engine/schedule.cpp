@@ -5,6 +5,8 @@
 #include <queue>
 #include <string>
 
+#include "framework/engine/format.hpp"
+
 namespace flotilla {
 
 namespace {
@@ -126,12 +128,23 @@ std::vector<Edge> find_cycle(const std::vector<std::vector<Edge>>& preds,
   return cycle;
 }
 
+// "block.port" for a message: a long block name shortened (shown), the port's name after it.
+std::string shown_port(const std::vector<DiagramEntry>& entries, PortId id, bool output) {
+  const Block& b = *entries[id.entry].block;
+  return shown(entries[id.entry].name) + "." +
+         shown(output ? b.output_ports()[id.port].name : b.input_ports()[id.port].name);
+}
+
 [[noreturn]] void report_cycle(const std::vector<DiagramEntry>& entries,
                                const std::vector<Edge>& cycle, bool initialization) {
-  std::string chain;
+  // A cycle of 200,000 blocks is named by its first connections, then "... and N more".
+  std::vector<std::string> edges;
+  edges.reserve(cycle.size());
   for (const Edge& e : cycle)
-    chain += (chain.empty() ? "" : ", ") + port_label(entries, e.driver, true) + " -> " +
-             port_label(entries, e.input, false);
+    edges.push_back(shown_port(entries, e.driver, true) + " -> " +
+                    shown_port(entries, e.input, false));
+  std::string chain = join_or_none(edges);
+  if (cycle.size() > 1) chain += " (" + std::to_string(cycle.size()) + " connections)";
   if (initialization)
     throw DiagramError(
         "initialisation loop: " + chain +

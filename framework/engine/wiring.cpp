@@ -41,7 +41,7 @@ PortId EntryIndex::resolve(const std::string& ref, bool output,
   auto it = index_.find(block_name);
   if (it == index_.end())
     throw DiagramError(
-        located_error(origin, "unknown block '" + block_name + "' in '" + ref + "'"));
+        located_error(origin, "unknown block '" + shown(block_name) + "' in '" + shown(ref) + "'"));
   const Block& b = *entries_[it->second].block;
   const auto outs = names_of(b.output_ports());
   const auto ins = names_of(b.input_ports());
@@ -50,20 +50,22 @@ PortId EntryIndex::resolve(const std::string& ref, bool output,
   const char* role = output ? "output" : "input";
   if (dot == std::string::npos) {
     if (wanted.size() == 1) return {it->second, 0};
-    throw DiagramError(located_error(
-        origin, "'" + ref + "' must name one " + role + " port of block '" + block_name + "' as '" +
-                    block_name + ".port' (its " + role + "s: " + join_or_none(wanted) + ")"));
+    throw DiagramError(located_error(origin, "'" + shown(ref) + "' must name one " + role +
+                                                 " port of block '" + shown(block_name) + "' as '" +
+                                                 shown(block_name) + ".port' (its " + role +
+                                                 "s: " + join_or_none(wanted) + ")"));
   }
   const std::string port = ref.substr(dot + 1);
   for (std::size_t k = 0; k < wanted.size(); ++k)
     if (wanted[k] == port) return {it->second, static_cast<int>(k)};
   if (std::find(other.begin(), other.end(), port) != other.end())
     throw DiagramError(located_error(
-        origin, "'" + ref + "' is an " + (output ? "input" : "output") + ", but a connection " +
-                    (output ? "starts at an output" : "ends at an input") + " (" + role + "s of '" +
-                    block_name + "': " + join_or_none(wanted) + ")"));
-  throw DiagramError(located_error(origin, "block '" + block_name + "' has no " + role + " port '" +
-                                               port + "' (its " + role +
+        origin, "'" + shown(ref) + "' is an " + (output ? "input" : "output") +
+                    ", but a connection " + (output ? "starts at an output" : "ends at an input") +
+                    " (" + role + "s of '" + shown(block_name) + "': " + join_or_none(wanted) +
+                    ")"));
+  throw DiagramError(located_error(origin, "block '" + shown(block_name) + "' has no " + role +
+                                               " port '" + shown(port) + "' (its " + role +
                                                "s: " + join_or_none(wanted) + ")"));
 }
 

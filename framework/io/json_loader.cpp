@@ -63,8 +63,8 @@ class Loader {
     for (const auto& [name, value] : options_.parameters)
       if (std::find(declared.begin(), declared.end(), name) == declared.end())
         throw DiagramError(SourceLocation{path, ""},
-                           "--param " + name + ": the diagram has no parameter '" + name +
-                               "' (its parameters: " + join_or_none(declared) + ")");
+                           "--param " + shown(name) + ": the diagram has no parameter '" +
+                               shown(name) + "' (its parameters: " + join_or_none(declared) + ")");
     std::map<std::string, Json> values(options_.parameters.begin(), options_.parameters.end());
     Scope scope = load_file(path, root, "", {}, std::move(values), {}, nullptr, &out);
     variants_.check_overrides_used(path);
@@ -150,12 +150,12 @@ class Loader {
     if (!spec.contains("name")) throw DiagramError(at, "missing \"name\"");
     const std::string name = string_at(spec, "name", at);
     if (!is_identifier(name))
-      throw DiagramError(at / "/name", "block name '" + name +
+      throw DiagramError(at / "/name", "block name '" + shown(name) +
                                            "' must be a letter or '_' followed by letters, "
-                                           "digits or '_'");
+                                           "digits or '_', at most 256 in all");
     if (auto it = here.locals.find(name); it != here.locals.end())
-      throw DiagramError(
-          at / "/name", "duplicate block name '" + name + "' (also at " + it->second.pointer + ")");
+      throw DiagramError(at / "/name", "duplicate block name '" + shown(name) + "' (also at " +
+                                           it->second.pointer + ")");
     const bool is_subsystem = spec.contains("subsystem");
     if (is_subsystem == spec.contains("type"))
       throw DiagramError(at, std::string("a block has either \"type\" (a block type) or "

@@ -28,10 +28,11 @@ const Json* Scope::declarations(const Json& root, const std::string& file) {
                        "expected an object {name: value}, got " + type_name(declared));
   for (const auto& [name, value] : declared.items())
     if (!is_identifier(name) || name == "pi" || name == "e")
-      throw DiagramError(SourceLocation{file, "/parameters/" + name},
-                         "parameter name '" + name +
-                             "' must be a letter or '_' followed by letters, digits or '_' (and "
-                             "not pi or e, the constants)");
+      throw DiagramError(
+          SourceLocation{file, "/parameters/" + name},
+          "parameter name '" + shown(name) +
+              "' must be a letter or '_' followed by letters, digits or '_', at most "
+              "256 in all (and not pi or e, the constants)");
   return &declared;
 }
 
@@ -48,7 +49,7 @@ Json Scope::get(const std::string& name) {
   if (auto it = overrides_.find(name); it != overrides_.end())
     return evaluate(name, it->second, SourceLocation{file_, ""});
   if (declared_ == nullptr || !declared_->contains(name))
-    throw DiagramError("unknown parameter '" + name +
+    throw DiagramError("unknown parameter '" + shown(name) +
                        "' (parameters here: " + join_or_none(names()) + ")");
   const SourceLocation at{file_, "/parameters/" + name};
   if (in_progress_.count(name))

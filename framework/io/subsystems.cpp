@@ -136,9 +136,9 @@ void check_bindings(const Json& root, const std::string& file, const Json& param
   const auto declared = declared_parameter_names(root);
   for (const auto& [k, value] : parameters.items())
     if (!contains(declared, k))
-      throw DiagramError(at / ("/params/" + k), "subsystem '" + file + "' has no parameter '" + k +
-                                                    "' (its parameters: " + join_or_none(declared) +
-                                                    ")");
+      throw DiagramError(at / ("/params/" + k),
+                         "subsystem '" + file + "' has no parameter '" + shown(k) +
+                             "' (its parameters: " + join_or_none(declared) + ")");
   for (const auto& [k, c] : variants)
     if (!root.contains("variants") || !root["variants"].is_object() ||
         !root["variants"].contains(k))

@@ -24,8 +24,9 @@ std::vector<Fragment> VariantSelector::fragments(const Json& root, const std::st
   for (const auto& [name, spec] : variants.items()) {
     const SourceLocation at{file, "/variants/" + name};
     if (!is_identifier(name))
-      throw DiagramError(at, "variant name '" + name +
-                                 "' must be a letter or '_' followed by letters, digits or '_'");
+      throw DiagramError(at, "variant name '" + shown(name) +
+                                 "' must be a letter or '_' followed by letters, digits or '_', "
+                                 "at most 256 in all");
     const std::vector<std::string> choices = check_variant(spec, at);
     const std::string full = prefix + name;
     const std::string choice = choose(spec, name, full, choices, at, bindings, bound_at);

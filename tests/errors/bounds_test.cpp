@@ -4,58 +4,13 @@
 // inputs are written here into a temporary directory; every command runs under `timeout`
 // (a regression fails instead of hanging) and /usr/bin/time, so that its peak memory can
 // be asserted where a limit is the point.
-#include <sstream>
-
 #include "framework/io/json_file.hpp"
 #include "tests/errors/error_test_support.hpp"
 
 namespace flotilla::error_tests {
 namespace {
 
-// Under AddressSanitizer (scripts/test.sh --sanitize) the binary's memory and time grow
-// by its shadow memory, redzones and quarantine: the bounds scale with it.
-#if defined(__SANITIZE_ADDRESS__)
-constexpr long kSanitizerFactor = 4;
-#else
-constexpr long kSanitizerFactor = 1;
-#endif
 constexpr long kMaxPeakKilobytes = 500 * 1024 * kSanitizerFactor;  // 500 MB
-
-struct BoundedRun {
-  CommandResult result;
-  long peak_kilobytes = -1;  // the child's maximum resident set size
-};
-
-// `flotilla args...` in `dir` under `timeout` (seconds) and /usr/bin/time (peak memory).
-BoundedRun run_bounded(const std::vector<std::string>& args, const TempDir& dir, int seconds = 60) {
-  static std::atomic<int> counter{0};
-  const std::string id = std::to_string(counter++);
-  const fs::path out = dir.path() / ("stdout-" + id + ".txt");
-  const fs::path err = dir.path() / ("stderr-" + id + ".txt");
-  const fs::path rss = dir.path() / ("rss-" + id + ".txt");
-  std::string command = "cd " + shell_quote(dir.path().string()) +
-                        " && exec /usr/bin/time -f %M -o " + shell_quote(rss.string()) +
-                        " timeout " + std::to_string(seconds * kSanitizerFactor) + " " +
-                        shell_quote(FLOTILLA_BINARY);
-  for (const auto& a : args) command += " " + shell_quote(a);
-  command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
-  const int status = std::system(command.c_str());
-  BoundedRun r;
-  if (status != -1) {
-    r.result.exited = WIFEXITED(status);
-    if (r.result.exited) r.result.exit_code = WEXITSTATUS(status);
-    r.result.signaled = WIFSIGNALED(status);
-    if (r.result.signaled) r.result.signal = WTERMSIG(status);
-  }
-  r.result.out = read_file(out);
-  r.result.err = read_file(err);
-  std::istringstream in(read_file(rss));
-  std::string line;
-  while (std::getline(in, line))  // the last line is %M (time may report a signal first)
-    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])))
-      r.peak_kilobytes = std::stol(line);
-  return r;
-}
 
 // Exit code 2, every fragment in the message, and under the memory limit.
 void expect_refused(const BoundedRun& r, std::initializer_list<std::string> fragments) {

@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -135,19 +136,16 @@ inline std::string shell_quote(const std::string& s) {
   return out + "'";
 }
 
-// Runs the flotilla executable with `args`, in `dir`, capturing its output in files there.
-// With `timeout_seconds` > 0 it runs under timeout(1): a run that would block (reading a
-// FIFO) is killed and ends with exit code 124 instead of hanging the test.
-inline CommandResult run_flotilla(const std::vector<std::string>& args, const TempDir& dir,
-                                  int timeout_seconds = 0) {
+// Runs `wrapper` (commands that exec their arguments: "timeout 20 ", "") and the flotilla
+// executable with `args`, in `dir`, capturing its output in files there.
+inline CommandResult run_wrapped(const std::string& wrapper, const std::vector<std::string>& args,
+                                 const TempDir& dir) {
   static std::atomic<int> counter{0};
   const std::string id = std::to_string(counter++);
   const fs::path out = dir.path() / ("stdout-" + id + ".txt");
   const fs::path err = dir.path() / ("stderr-" + id + ".txt");
-  std::string command =
-      "cd " + shell_quote(dir.path().string()) + " && exec " +
-      (timeout_seconds > 0 ? "timeout -s KILL " + std::to_string(timeout_seconds) + " " : "") +
-      shell_quote(FLOTILLA_BINARY);
+  std::string command = "cd " + shell_quote(dir.path().string()) + " && exec " + wrapper +
+                        shell_quote(FLOTILLA_BINARY);
   for (const auto& a : args) command += " " + shell_quote(a);
   command += " >" + shell_quote(out.string()) + " 2>" + shell_quote(err.string()) + " </dev/null";
   const int status = std::system(command.c_str());
@@ -161,6 +159,77 @@ inline CommandResult run_flotilla(const std::vector<std::string>& args, const Te
   r.out = read_file(out);
   r.err = read_file(err);
   return r;
+}
+
+// Runs the flotilla executable with `args`, in `dir`, capturing its output in files there.
+// With `timeout_seconds` > 0 it runs under timeout(1): a run that would block (reading a
+// FIFO) is killed and ends with exit code 124 instead of hanging the test.
+inline CommandResult run_flotilla(const std::vector<std::string>& args, const TempDir& dir,
+                                  int timeout_seconds = 0) {
+  return run_wrapped(
+      timeout_seconds > 0 ? "timeout -s KILL " + std::to_string(timeout_seconds) + " " : "", args,
+      dir);
+}
+
+// Under AddressSanitizer (scripts/test.sh --sanitize) the binary's memory and time grow
+// by its shadow memory, redzones and quarantine: the bounds scale with it.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr long kSanitizerFactor = 4;
+#else
+inline constexpr long kSanitizerFactor = 1;
+#endif
+
+struct BoundedRun {
+  CommandResult result;
+  long peak_kilobytes = -1;  // the child's maximum resident set size
+};
+
+// `flotilla args...` in `dir` under `timeout` (seconds) and /usr/bin/time (peak memory),
+// so that a test can bound what a command takes where a limit is the point.
+inline BoundedRun run_bounded(const std::vector<std::string>& args, const TempDir& dir,
+                              int seconds = 60) {
+  static std::atomic<int> counter{0};
+  const fs::path rss = dir.path() / ("rss-" + std::to_string(counter++) + ".txt");
+  BoundedRun r;
+  r.result = run_wrapped("/usr/bin/time -f %M -o " + shell_quote(rss.string()) + " timeout " +
+                             std::to_string(seconds * kSanitizerFactor) + " ",
+                         args, dir);
+  std::istringstream in(read_file(rss));
+  std::string line;
+  while (std::getline(in, line))  // the last line is %M (time may report a signal first)
+    if (!line.empty() && std::isdigit(static_cast<unsigned char>(line[0])))
+      r.peak_kilobytes = std::stol(line);
+  return r;
+}
+
+// Success when `message` is as a user's terminal should see it: at most `max_bytes` long,
+// valid UTF-8, no control character but a line break before the two spaces of a
+// continuation line ("\n  in subsystem instance") or at the end; else what is wrong.
+inline ::testing::AssertionResult CleanMessage(const std::string& message,
+                                               std::size_t max_bytes = 2000) {
+  if (message.size() > max_bytes)
+    return ::testing::AssertionFailure() << "a message of " << message.size() << " bytes (over "
+                                         << max_bytes << "): " << message.substr(0, 300) << "...";
+  for (std::size_t i = 0; i < message.size();) {
+    const auto c = static_cast<unsigned char>(message[i]);
+    const bool line_break =
+        c == '\n' && (i + 1 == message.size() || message.compare(i + 1, 2, "  ") == 0);
+    if ((c < 0x20 && !line_break) || c == 0x7f)
+      return ::testing::AssertionFailure()
+             << "control character " << int(c) << " at byte " << i << " of: " << message;
+    std::size_t n = c < 0x80                 ? 1
+                    : c >= 0xc2 && c <= 0xdf ? 2
+                    : c >= 0xe0 && c <= 0xef ? 3
+                    : c >= 0xf0 && c <= 0xf4 ? 4
+                                             : 0;
+    if (n == 0 || i + n > message.size())
+      return ::testing::AssertionFailure() << "invalid UTF-8 at byte " << i << " of: " << message;
+    for (std::size_t k = 1; k < n; ++k)
+      if ((static_cast<unsigned char>(message[i + k]) & 0xc0) != 0x80)
+        return ::testing::AssertionFailure() << "invalid UTF-8 at byte " << i << " of: " << message;
+    i += n;
+  }
+  return ::testing::AssertionSuccess();
 }
 
 // Every case file under tests/data/bad/ (not the included parts), sorted.

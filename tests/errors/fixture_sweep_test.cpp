@@ -1,6 +1,7 @@
 // Every file under tests/data/bad/ is rejected with a flotilla::Error naming the file,
-// in-process and by `flotilla check` (exit code 2, "flotilla: error:" on stderr); every
-// file under tests/data/good/ loads.
+// in-process and by `flotilla check` (exit code 2, "flotilla: error:" on stderr), in a
+// message of at most 2000 bytes with its control characters and invalid UTF-8 escaped;
+// every file under tests/data/good/ loads.
 #include <map>
 
 #include "tests/errors/error_test_support.hpp"
@@ -40,6 +41,7 @@ TEST(ErrorsFixtures, EveryBadFixtureIsRejectedWithAFlotillaErrorNamingTheFile) {
       if (expected.names_file) {
         EXPECT_TRUE(Mentions(e.what(), {path}));
       }
+      EXPECT_TRUE(CleanMessage(e.what()));
     } catch (const std::exception& e) {
       if (expected.error_type) {
         ADD_FAILURE() << "not a flotilla::Error: " << e.what();
@@ -72,6 +74,7 @@ TEST(CliFixtures, CheckExitsWithCode2OnEveryBadFixture) {
     if (expected.names_file) {
       EXPECT_TRUE(Mentions(r.err, {path}));
     }
+    EXPECT_TRUE(CleanMessage(r.err));
     EXPECT_TRUE(r.out.empty()) << r.describe();
   }
 }

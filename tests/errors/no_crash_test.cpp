@@ -1,10 +1,12 @@
 // No input crashes the loader: mutated versions of every example diagram (truncated,
-// numbers replaced by other JSON types, keys deleted) either load or throw a
-// flotilla::Error, never another exception type, never a crash.
+// numbers replaced by other JSON types, keys deleted, blocks renamed to 100 kB or to
+// control characters) either load or throw a flotilla::Error, never another exception
+// type, never a crash; every message is at most kMaxMessageBytes, valid UTF-8 and escaped.
 #include <chrono>
 #include <functional>
 #include <string_view>
 
+#include "framework/engine/message_text.hpp"
 #include "tests/errors/error_test_support.hpp"
 
 namespace flotilla::error_tests {
@@ -93,6 +95,17 @@ std::vector<Mutant> mutants_of(const std::string& text) {
       copy[owner].erase(key);
       out.push_back({"key " + owner.to_string() + "/" + key + " deleted", copy.dump(2)});
     }
+  // The first blocks renamed: 100 kB long, or with control characters and a right-to-left
+  // override (the connections to the old name break too). Messages stay short and escaped.
+  const std::vector<std::string> names = {std::string(100000, 'q'), "a\x1b[31m\nb\xe2\x80\xae\x07"};
+  const auto blocks = block_pointers(root);
+  for (std::size_t b = 0; b < std::min<std::size_t>(3, blocks.size()); ++b)
+    for (std::size_t n = 0; n < names.size(); ++n) {
+      Json copy = root;
+      copy[blocks[b] / "name"] = names[n];
+      out.push_back({"block " + blocks[b].to_string() + " renamed (" + std::to_string(n) + ")",
+                     copy.dump(2)});
+    }
   return out;
 }
 
@@ -111,14 +124,16 @@ TEST(ErrorsNoCrash, MutatedExamplesLoadOrThrowAFlotillaError) {
   std::sort(files.begin(), files.end());
   ASSERT_GE(top_level.size(), 3u);
 
-  int loads = 0, loaded = 0, rejected = 0, failures = 0;
+  int loads = 0, loaded = 0, rejected = 0, failures = 0, unclean = 0;
   auto try_load = [&](const fs::path& path, const std::string& what) {
     ++loads;
     try {
       load_diagram(path.string());
       ++loaded;
-    } catch (const Error&) {
+    } catch (const Error& e) {
       ++rejected;
+      if (auto clean = CleanMessage(e.what(), kMaxMessageBytes); !clean && ++unclean <= 20)
+        ADD_FAILURE() << what << ": loading " << path.filename() << ": " << clean.message();
     } catch (const std::exception& e) {
       if (++failures <= 20)
         ADD_FAILURE() << what << ": loading " << path.filename() << " threw " << typeid(e).name()
@@ -141,6 +156,7 @@ TEST(ErrorsNoCrash, MutatedExamplesLoadOrThrowAFlotillaError) {
     write_file(file, original);
   }
   EXPECT_EQ(failures, 0) << failures << " of " << loads << " loads threw a non-flotilla exception";
+  EXPECT_EQ(unclean, 0) << unclean << " of " << rejected << " messages were long or unescaped";
   // The mutations must exercise both outcomes.
   EXPECT_GT(loaded, 0);
   EXPECT_GT(rejected, loads / 2);
