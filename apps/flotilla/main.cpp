@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -11,8 +12,10 @@
 #include "apps/flotilla/progress.hpp"
 #include "apps/flotilla/sweep_command.hpp"
 #include "framework/engine/error.hpp"
+#include "framework/engine/message_text.hpp"
 #include "framework/engine/registry.hpp"
 #include "framework/io/describe.hpp"
+#include "framework/io/output_paths.hpp"
 #include "framework/studies/comparison.hpp"
 #include "framework/studies/run_directory.hpp"
 
@@ -26,6 +29,7 @@ extern "C" void on_signal(int) {
 
 int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
                 const flotilla::RunLimits& limits, const std::string& out_dir) {
+  flotilla::check_output_folder(out_dir, "--out");
   flotilla::LoadedDiagram diagram = flotilla::load_diagram(d.diagram, d.load_options());
   flotilla::SolverSettings settings = diagram.solver;
   s.apply(settings);
@@ -48,7 +52,8 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
             << st.wall_seconds << " s\n"
             << "flotilla: wrote " << out_dir << "/signals.csv and " << out_dir << "/run.json\n";
   if (result.status != flotilla::RunResult::Status::kCompleted) {
-    std::cerr << "flotilla: error: " << d.diagram << ": " << result.message << "\n";
+    std::cerr << "flotilla: error: " << flotilla::bounded_message(d.diagram + ": " + result.message)
+              << "\n";
     return 2;
   }
   return 0;
@@ -56,6 +61,7 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
 
 int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
                     const flotilla::RunLimits& limits, const std::string& out_dir, bool figures) {
+  flotilla::check_output_folder(out_dir, "--out");
   flotilla::ComparisonRequest request;
   request.limits = limits;
   request.diagram = d.diagram;
@@ -115,14 +121,17 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
   if (!result.all_completed) {
     for (const auto& [choice, run] : result.runs)
       if (run.status != flotilla::RunResult::Status::kCompleted)
-        std::cerr << "flotilla: error: " << d.diagram << ": " << request.variant << " = " << choice
-                  << ": " << run.message << "\n";
+        std::cerr << "flotilla: error: "
+                  << flotilla::bounded_message(d.diagram + ": " + request.variant + " = " + choice +
+                                               ": " + run.message)
+                  << "\n";
     return 2;
   }
   return 0;
 }
 
 int formation_command(const flotilla::cli::FormationOptions& options) {
+  flotilla::check_output_file(options.out, "--out");
   const flotilla::generators::FormationSpec spec = options.spec();
   flotilla::generators::write_formation(spec, options.vessel_subsystem, options.out);
   std::cout << "flotilla: wrote " << options.out << ": " << spec.vessels << " vessels, "
@@ -234,6 +243,7 @@ int main(int argc, char** argv) {
     if (*formation) return formation_command(formation_options);
     if (*sweep) return flotilla::cli::sweep_command(sweep_options);
     if (*graph) {
+      if (!dot_path.empty()) flotilla::check_output_file(dot_path, "-o");
       const auto diagram =
           flotilla::load_diagram(graph_diagram.diagram, graph_diagram.load_options());
       const std::string dot = flotilla::to_dot(diagram);
@@ -247,7 +257,14 @@ int main(int argc, char** argv) {
       return 0;
     }
   } catch (const flotilla::Error& e) {
-    std::cerr << "flotilla: error: " << e.what() << "\n";
+    // The message's names are escaped and shortened where it was made; its length is
+    // bounded here, whatever made it.
+    std::cerr << "flotilla: error: " << flotilla::bounded_message(e.what()) << "\n";
+    return 2;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path that the checks before the work did not foresee (a folder removed meanwhile).
+    std::cerr << "flotilla: error: " << flotilla::bounded_message(e.path1().string()) << ": "
+              << flotilla::bounded_message(e.code().message()) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     // What the limits (--max-blocks, --max-log-bytes, ...) did not foresee.
@@ -255,7 +272,7 @@ int main(int argc, char** argv) {
                  "this machine gives (see the limits in docs/diagram-format.md)\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "flotilla: internal error: " << e.what() << "\n";
+    std::cerr << "flotilla: internal error: " << flotilla::bounded_message(e.what()) << "\n";
     return 2;
   }
   return 0;

@@ -1,8 +1,11 @@
 #include "apps/flotilla/options.hpp"
 
-#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
 
 #include "framework/engine/error.hpp"
+#include "framework/studies/run_directory.hpp"
 
 namespace flotilla::cli {
 
@@ -16,6 +19,21 @@ std::pair<std::string, std::string> split_assignment(const std::string& text, co
 }
 
 }  // namespace
+
+CLI::Validator number_text() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty()) return "an empty value (expected a number)";
+        errno = 0;
+        char* end = nullptr;
+        const double value = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0') return "'" + text + "' is not a number";
+        if (errno == ERANGE && std::isinf(value))
+          return text + " is beyond the range of a double (about 1.8e308)";
+        return "";
+      },
+      "NUMBER");
+}
 
 void DiagramOptions::add_to(CLI::App& app) {
   app.add_option("diagram", diagram, "diagram file (JSON)")->required();
@@ -72,12 +90,15 @@ void SolverOptions::add_to(CLI::App& app) {
   app.add_option("--linear-solver", overrides.linear_solver,
                  "Newton linear solver: auto, dense, klu, krylov, none")
       ->check(CLI::IsMember({"auto", "dense", "klu", "krylov", "none"}));
-  app.add_option("--rtol", overrides.rtol, "relative tolerance");
-  app.add_option("--atol", overrides.atol, "absolute tolerance");
-  app.add_option("--t-final", overrides.t_final, "final time [s]");
-  app.add_option("--output-interval", overrides.output_interval, "logging interval [s]");
-  app.add_option("--max-step", overrides.max_step, "largest step [s] (0: no limit)");
-  app.add_option("--rk4-step", overrides.rk4_step, "step of the rk4 method [s]");
+  app.add_option("--rtol", overrides.rtol, "relative tolerance")->check(number_text());
+  app.add_option("--atol", overrides.atol, "absolute tolerance")->check(number_text());
+  app.add_option("--t-final", overrides.t_final, "final time [s]")->check(number_text());
+  app.add_option("--output-interval", overrides.output_interval, "logging interval [s]")
+      ->check(number_text());
+  app.add_option("--max-step", overrides.max_step, "largest step [s] (0: no limit)")
+      ->check(number_text());
+  app.add_option("--rk4-step", overrides.rk4_step, "step of the rk4 method [s]")
+      ->check(number_text());
 }
 
 void SolverOptions::apply(SolverSettings& s) const {
@@ -85,10 +106,16 @@ void SolverOptions::apply(SolverSettings& s) const {
   try {
     validate(s);
   } catch (const SolverSettingError& e) {
-    std::string flag = e.key();
-    std::replace(flag.begin(), flag.end(), '_', '-');
-    throw DiagramError("command line: --" + flag + " (or the file's solver." + e.key() +
-                       "): " + e.what());
+    // The options that set the failing value ("--t-final nan"); when none did, the file's
+    // value fails with the options given (an rk4_step too small for a longer --t-final).
+    std::string given;
+    for (const std::string& key : overrides.blamed(e.key()))
+      given +=
+          (given.empty() ? "" : ", ") + command_line_option(key) + " " + overrides.value_text(key);
+    if (given.empty())
+      throw DiagramError("command line: the diagram's solver." + e.key() +
+                         " with the options given: " + e.what());
+    throw DiagramError("command line: " + given + ": " + e.what());
   }
 }
 

@@ -15,6 +15,11 @@
 
 namespace flotilla::cli {
 
+// Checks an option's value as a number before CLI11 converts it: an empty value, text that
+// is not a number and a number beyond a double's range (1e400) are refused, naming the
+// option; nan and inf pass, for the solver's checks to name.
+CLI::Validator number_text();
+
 struct DiagramOptions {
   std::string diagram;
   std::vector<std::string> variants;    // name=choice

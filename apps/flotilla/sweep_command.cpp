@@ -8,6 +8,8 @@
 
 #include "apps/flotilla/case_distribution.hpp"
 #include "framework/engine/error.hpp"
+#include "framework/engine/message_text.hpp"
+#include "framework/io/output_paths.hpp"
 #include "framework/studies/sweep_report.hpp"
 #include "framework/studies/sweep_runner.hpp"
 #include "framework/studies/sweep_spec.hpp"
@@ -18,7 +20,7 @@ void SweepOptions::add_to(CLI::App& app) {
   app.add_option("sweep", file, "the sweep file (JSON, docs/sweeps.md)")->required();
   app.add_option("--out", out, "output directory")->capture_default_str();
   app.add_option("--t-final", t_final, "final time of every case [s] (overrides the files)")
-      ->check(CLI::PositiveNumber);
+      ->check(number_text());
   app.add_option("--seeds", seeds, "number of seeds (overrides the sweep file's)")
       ->check(CLI::Range(1, 1000000));
   app.add_flag("--quiet", quiet, "no line per case on standard error");
@@ -33,15 +35,19 @@ namespace {
 
 int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
   const auto start = std::chrono::steady_clock::now();
+  check_output_folder(options.out, "--out");
   SweepSpec spec = load_sweep(options.file);
-  if (options.t_final) spec.solver.t_final = *options.t_final;
+  spec.command_line.t_final = options.t_final;
   if (options.seeds) spec.seed_count = *options.seeds;
   const std::vector<SweepCase> cases = expand_cases(spec);
   SweepRunner runner(spec, cases.front(), options.limits.limits, options.max_blocks);
 
   // Each rank appends its finished cases to a file of its own as it goes: what a sweep
   // that is stopped midway has done is kept (DIR/cases.rank<K>.partial.jsonl).
-  std::filesystem::create_directories(options.out);
+  std::error_code made;
+  std::filesystem::create_directories(options.out, made);
+  if (made)
+    throw Error("--out " + options.out + ": cannot make the folder (" + made.message() + ")");
   const std::filesystem::path partial =
       std::filesystem::path(options.out) /
       ("cases.rank" + std::to_string(ranks.rank()) + ".partial.jsonl");
@@ -57,8 +63,8 @@ int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
                 << (ranks.size() > 1 ? " (rank " + std::to_string(ranks.rank()) + ")" : "") << ": "
                 << (c.group_key().empty() ? "" : c.group_key() + " ")
                 << (c.seed ? spec.seed_parameter + "=" + std::to_string(*c.seed) + " " : "")
-                << (r.completed ? "completed" : "FAILED: " + r.message) << " in " << r.wall_seconds
-                << " s\n";
+                << (r.completed ? "completed" : "FAILED: " + bounded_message(r.message)) << " in "
+                << r.wall_seconds << " s\n";
   }
   progress.close();
   std::vector<CaseResult> all = ranks.gather(std::move(local));
@@ -91,7 +97,7 @@ int sweep_command(const SweepOptions& options) {
     return run_sweep(options, *ranks);
   } catch (const Error& e) {
     // Every rank reads the same files and fails alike; rank 0 reports.
-    if (ranks->rank() == 0) std::cerr << "flotilla: error: " << e.what() << "\n";
+    if (ranks->rank() == 0) std::cerr << "flotilla: error: " << bounded_message(e.what()) << "\n";
     return 2;
   }
 }

@@ -48,9 +48,37 @@ void flatten(const std::string& name, const Json& value, const std::vector<std::
       name, value.is_number() ? value.get<double>() : std::numeric_limits<double>::quiet_NaN());
 }
 
-void apply(const SweepSolver& s, SolverSettings& settings) {
-  s.apply_to(settings);
-  validate(settings);
+// The sweep's solver settings over a case's diagram's: the file's "solver", then the
+// command line's. A value that fails is blamed on the option that set it (--t-final), else
+// on the sweep file's /solver/<key>, else on the diagram's own /solver/<key>.
+void apply(const SweepSpec& spec, SolverSettings& settings) {
+  try {
+    spec.solver.apply_to(settings);  // an unknown method or linear solver
+  } catch (const DiagramError& e) {
+    throw DiagramError(SourceLocation{spec.file, "/solver"}, e.message());
+  }
+  spec.command_line.apply_to(settings);
+  try {
+    validate(settings);
+  } catch (const SolverSettingError& e) {
+    const std::string& key = e.key();
+    if (!spec.command_line.blamed(key).empty())
+      throw DiagramError(command_line_option(key) + " " + spec.command_line.value_text(key) + ": " +
+                         e.message());
+    if (!spec.solver.blamed(key).empty())
+      throw DiagramError(SourceLocation{spec.file, "/solver/" + key}, e.message());
+    throw DiagramError(SourceLocation{spec.diagram, "/solver/" + key},
+                       e.message() + " (with the solver settings of the sweep " + spec.file + ")");
+  }
+}
+
+// An error of the sweep's diagram, as the sweep reports it: "sweep.json: the diagram
+// d.json: /solver/t_final: ...", the diagram's path said once.
+DiagramError in_diagram(const SweepSpec& spec, const Error& e) {
+  const std::string text = e.what();
+  const std::string prefix = message_text(spec.diagram) + ": ";
+  const bool named = text.compare(0, prefix.size(), prefix) == 0;
+  return DiagramError(spec.file + ": the diagram " + (named ? "" : spec.diagram + ": ") + text);
 }
 
 }  // namespace
@@ -89,7 +117,7 @@ SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case,
   try {
     d = load_diagram(spec.diagram, defaults);
   } catch (const DiagramError& e) {
-    throw DiagramError(spec.file + ": the diagram " + spec.diagram + ": " + e.what());
+    throw in_diagram(spec, e);
   }
   auto require_parameter = [&](const std::string& name, const std::string& path) {
     if (d.parameters.contains(name)) return;
@@ -112,16 +140,12 @@ SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case,
                          spec.diagram + " (its metrics: " + (known.empty() ? "none" : known) + ")");
   }
   SolverSettings settings = d.solver;
-  try {
-    apply(spec.solver, settings);
-  } catch (const DiagramError& e) {
-    throw DiagramError(spec.file + ": /solver: " + e.what());
-  }
+  apply(spec, settings);
   try {
     check_run_limits(d, settings, limits_,
                      [this](const std::string& k) { return sweep_setting(k); });
   } catch (const DiagramError& e) {
-    throw DiagramError(spec.file + ": the diagram " + spec.diagram + ": " + e.what());
+    throw in_diagram(spec, e);
   }
   // Every choice of the sweep's variants exists (a typo is the sweep's error, not a failed
   // case per choice). Variants inactive with the first case's choices are checked as their
@@ -145,8 +169,9 @@ SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case,
 }
 
 std::string SweepRunner::sweep_setting(const std::string& key) const {
-  return "the sweep's " + key + " (" + spec_.file + ": /solver/" + key +
-         (key == "t_final" ? " or --t-final)" : ")");
+  if (!spec_.command_line.blamed(key).empty())
+    return command_line_option(key) + " " + spec_.command_line.value_text(key);
+  return "the sweep's " + key + " (" + spec_.file + ": /solver/" + key + ")";
 }
 
 LoadOptions SweepRunner::options_for(const SweepCase& c) const {
@@ -194,7 +219,7 @@ CaseResult SweepRunner::run(const SweepCase& c) {
   try {
     LoadedDiagram& d = built_for(c, load_diagram(spec_.diagram, options_for(c)));
     SolverSettings settings = d.solver;
-    apply(spec_.solver, settings);
+    apply(spec_, settings);
     check_run_limits(d, settings, limits_,
                      [this](const std::string& k) { return sweep_setting(k); });
     Simulator sim(d.system, settings);

@@ -46,6 +46,9 @@ struct SweepSpec {
   std::int64_t first_seed = 1;
   std::vector<std::string> metrics;  // the diagram's metrics to collect; empty: all of them
   SweepSolver solver;
+  // Overrides given on the command line (`flotilla sweep --t-final`), applied after the
+  // file's "solver"; a bad value is blamed on the option, not on the file.
+  SolverOverrides command_line;
 };
 
 // Reads and checks a sweep file; throws DiagramError naming the file, the JSON path and
