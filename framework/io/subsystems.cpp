@@ -53,7 +53,7 @@ std::string resolve_endpoint(const LocalBlocks& locals, const std::string& ref, 
   if (it == locals.end()) {
     std::vector<std::string> known;
     for (const auto& [k, v] : locals) known.push_back(k);
-    throw DiagramError(at, "unknown block '" + block + "' in '" + ref +
+    throw DiagramError(at, "unknown block '" + shown(block) + "' in '" + shown(ref) +
                                "' (blocks here: " + join_or_none(known) + ")");
   }
   const LocalBlock& local = it->second;

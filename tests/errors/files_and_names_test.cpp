@@ -222,7 +222,8 @@ TEST_F(FilesAndNames, Rk4StepGivingTooManyStepsOnTheCommandLine) {
   const CommandResult r = run_flotilla(
       {"run", diagram_, "--out", dir_.file("out"), "--solver", "rk4", "--rk4-step", "1e-300"}, dir_,
       kTimeout);
-  EXPECT_TRUE(FlotillaError(r, {"--rk4-step", "solver.rk4_step", "more than the limit of 1e+09"}));
+  EXPECT_TRUE(
+      FlotillaError(r, {"--rk4-step 1e-300", "rk4_step gives", "more than the limit of 1e+09"}));
 }
 
 TEST_F(FilesAndNames, Rk4StepGivingTooManyStepsInTheFile) {

@@ -249,10 +249,12 @@ TEST_F(OutputPaths, OutUnderAFile) {
 
 TEST_F(OutputPaths, OutWhereTheFileSystemRefusesAFolder) {
   // We may run as root, for whom permissions do not refuse: /proc and /sys do.
-  for (const std::string& out : {std::string("/proc/flotilla-out"), std::string("/sys/kernel")}) {
+  for (const auto& [out, why] : std::vector<std::pair<std::string, std::string>>{
+           {"/proc/flotilla-out", "the folder /proc/flotilla-out cannot be made"},
+           {"/sys/kernel", "the folder is not writable (Operation not permitted)"}}) {
     SCOPED_TRACE(out);
     EXPECT_TRUE(FlotillaError(command({"run", diagram_, "--out", out}),
-                              {"--out " + out, "cannot be made", "expected a folder"}));
+                              {"--out " + out + ": " + why, "expected a folder"}));
     EXPECT_TRUE(FlotillaError(command({"sweep", sweep_file(), "--quiet", "--out", out}),
                               {"--out " + out, "expected a folder"}));
   }
