@@ -41,9 +41,11 @@ std::string kind_of(const fs::path& p, bool& exists, bool& is_folder) {
 }
 
 // Makes `dir` (whose parent is a folder) and removes it again: whether the file system
-// lets a folder be made there. Returns errno's meaning, or "" when it could.
+// lets a folder be made there. Returns errno's meaning, or "" when it could. A folder that
+// another process made meanwhile (the other MPI ranks of a sweep check the same --out at
+// once) answers as well: it can be made.
 std::string try_making(const fs::path& dir) {
-  if (::mkdir(dir.c_str(), 0700) != 0) return std::strerror(errno);
+  if (::mkdir(dir.c_str(), 0700) != 0) return errno == EEXIST ? "" : std::strerror(errno);
   ::rmdir(dir.c_str());
   return "";
 }
