@@ -53,7 +53,7 @@ std::string resolve_endpoint(const LocalBlocks& locals, const std::string& ref, 
   if (it == locals.end()) {
     std::vector<std::string> known;
     for (const auto& [k, v] : locals) known.push_back(k);
-    throw DiagramError(at, "unknown block '" + block + "' in '" + ref +
+    throw DiagramError(at, "unknown block '" + shown(block) + "' in '" + shown(ref) +
                                "' (blocks here: " + join_or_none(known) + ")");
   }
   const LocalBlock& local = it->second;
@@ -136,9 +136,9 @@ void check_bindings(const Json& root, const std::string& file, const Json& param
   const auto declared = declared_parameter_names(root);
   for (const auto& [k, value] : parameters.items())
     if (!contains(declared, k))
-      throw DiagramError(at / ("/params/" + k), "subsystem '" + file + "' has no parameter '" + k +
-                                                    "' (its parameters: " + join_or_none(declared) +
-                                                    ")");
+      throw DiagramError(at / ("/params/" + k),
+                         "subsystem '" + file + "' has no parameter '" + shown(k) +
+                             "' (its parameters: " + join_or_none(declared) + ")");
   for (const auto& [k, c] : variants)
     if (!root.contains("variants") || !root["variants"].is_object() ||
         !root["variants"].contains(k))

@@ -100,7 +100,8 @@ TEST(WriteErrors, AnOutputFolderThatIsAFileIsNamed) {
     const CommandResult r = run_to(command, dir.file("stdout.txt"), dir);
     ASSERT_TRUE(r.exited);
     EXPECT_EQ(r.exit_code, 2) << r.err;
-    EXPECT_TRUE(Mentions(r.err, {"flotilla: error: cannot create output directory '" + file}));
+    EXPECT_TRUE(Mentions(r.err, {"flotilla: error: --out " + file,
+                                 "the path is a regular file (expected a folder to write into)"}));
   }
   EXPECT_EQ(read_file(file), "not a folder\n");
 }
