@@ -70,6 +70,14 @@ void write_panel(std::ostream& gp, const Json& panel, const std::string& name, c
   gp << "\n";
 }
 
+// `text` as one word for /bin/sh: single-quoted, each ' written as '\'' (an --out folder
+// may hold any character, a quote or a ';' included).
+std::string shell_word(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
 // Writes DIR/<name>.gp and runs gnuplot on it in DIR; throws Error if it fails.
 void run_gnuplot(const fs::path& dir, const std::string& name, const std::string& script_text,
                  const fs::path& png) {
@@ -80,8 +88,9 @@ void run_gnuplot(const fs::path& dir, const std::string& name, const std::string
     if (!out) throw Error("cannot write '" + script.string() + "'");
   }
   const std::string log = (dir / (name + ".gnuplot.log")).string();
-  const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + script.filename().string() +
-                          "' > '" + log + "' 2>&1";
+  const std::string cmd = "cd " + shell_word(dir.string()) + " && gnuplot " +
+                          shell_word(script.filename().string()) + " > " + shell_word(log) +
+                          " 2>&1";
   if (std::system(cmd.c_str()) != 0 || !fs::exists(png))
     throw Error("gnuplot failed on '" + script.string() +
                 "' (is gnuplot installed? its output: " + log + ")");

@@ -1,6 +1,8 @@
 // The flotilla command line on every diagram of the repository.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include <nlohmann/json.hpp>
 
 #include "framework/engine/registry.hpp"
@@ -106,4 +108,19 @@ TEST(Cli, HelpOnEachCommand) {
 }
 
 }  // namespace
+// An --out folder may hold any character: gnuplot's command line quotes it as one word, so
+// a quote and a ';' in it neither break the figures nor run anything.
+TEST(Cli, FiguresOfAFolderWithAQuoteAndASemicolon) {
+  const std::string dir = temp_dir("quote_in_out");
+  const std::string out = dir + "/it's; touch pwned";
+  const CommandResult r = run_flotilla(
+      "compare diagrams/examples/mass_spring_damper.json --variant force=step,sine --t-final 2 "
+      "--out \"" +
+      out + "\"");
+  EXPECT_EQ(r.exit_code, 0) << r.out << r.err;
+  EXPECT_TRUE(std::filesystem::exists(out + "/figures/response.png")) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(source_dir() + "/pwned"));
+  EXPECT_FALSE(std::filesystem::exists(out + "/figures/pwned"));
+}
+
 }  // namespace flotilla::test
