@@ -1,7 +1,8 @@
 // No input crashes the loader: mutated versions of every example diagram (truncated,
 // numbers replaced by other JSON types, keys deleted, blocks renamed to 100 kB or to
-// control characters) either load or throw a flotilla::Error, never another exception
-// type, never a crash; every message is at most kMaxMessageBytes, valid UTF-8 and escaped.
+// control characters, blocks given an "atol" or "nonnegative") either load or throw a
+// flotilla::Error, never another exception type, never a crash; every message is at most
+// kMaxMessageBytes, valid UTF-8 and escaped.
 #include <chrono>
 #include <functional>
 #include <string_view>
@@ -105,6 +106,19 @@ std::vector<Mutant> mutants_of(const std::string& text) {
       copy[blocks[b] / "name"] = names[n];
       out.push_back({"block " + blocks[b].to_string() + " renamed (" + std::to_string(n) + ")",
                      copy.dump(2)});
+    }
+  // The first blocks given state options, right or wrong for their state count.
+  const std::vector<std::pair<const char*, Json>> options = {{"atol", -1.0},
+                                                             {"atol", Json::array({1e-9, 1e-9})},
+                                                             {"atol", "=1e-300 * 1e-300"},
+                                                             {"nonnegative", "yes"},
+                                                             {"nonnegative", true}};
+  for (std::size_t b = 0; b < std::min<std::size_t>(3, blocks.size()); ++b)
+    for (const auto& [key, value] : options) {
+      Json copy = root;
+      copy[blocks[b] / key] = value;
+      out.push_back(
+          {"block " + blocks[b].to_string() + " given " + key + " " + value.dump(), copy.dump(2)});
     }
   return out;
 }
