@@ -145,6 +145,12 @@ Json read_json_file(const std::string& path, const std::string& what) {
   if (nesting_depth(text) > kMaxNesting)
     throw DiagramError(
         file, "arrays and objects nested deeper than " + std::to_string(kMaxNesting) + " levels");
+  // nlohmann's parser takes a NUL byte for the end of the input: "true\0garbage" would
+  // load as true. JSON allows no NUL anywhere (outside strings only whitespace, inside
+  // only escaped control characters).
+  if (const std::size_t nul = text.find('\0'); nul != std::string::npos)
+    throw DiagramError(file, "not valid JSON: " + line_column(text, nul) +
+                                 ": a NUL byte (JSON text holds none; is this a binary file?)");
   Json parsed;
   try {
     parsed = Json::parse(text);
