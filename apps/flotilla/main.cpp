@@ -48,7 +48,7 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
             << st.discrete_hits << " sample hits, " << st.output_rows << " rows, "
             << st.wall_seconds << " s\n";
   // Only a completed run replaces the folder's signals.csv and run.json.
-  const bool completed = result.status == flotilla::RunResult::Status::kCompleted;
+  const bool completed = flotilla::ran_to_end(result.status);
   const std::string suffix = completed ? "" : ".partial";
   std::cout << "flotilla: wrote " << out_dir << "/signals.csv" << suffix << " and " << out_dir
             << "/run.json" << suffix << "\n";
@@ -120,7 +120,7 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
   for (const auto& p : result.figure_paths) std::cout << "flotilla: wrote " << p << "\n";
   if (!result.all_completed) {
     for (const auto& [choice, run] : result.runs)
-      if (run.status != flotilla::RunResult::Status::kCompleted)
+      if (!flotilla::ran_to_end(run.status))
         std::cerr << "flotilla: error: "
                   << flotilla::bounded_message(d.diagram + ": " + request.variant + " = " + choice +
                                                ": " + run.message)

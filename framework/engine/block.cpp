@@ -71,6 +71,29 @@ void Block::check_declarations(const std::string& name, const SourceLocation& or
         "block '" + name + "' has a sample time and continuous state; a block is one or the other";
     throw origin.empty() ? DiagramError(message) : DiagramError(origin, message);
   }
+  if (is_discrete() && zero_crossing_count() > 0) {
+    const std::string message = "block '" + name +
+                                "' has a sample time and zero crossings; only a continuous "
+                                "block's surfaces are located";
+    throw origin.empty() ? DiagramError(message) : DiagramError(origin, message);
+  }
+}
+
+void Block::declare_modes(int count) {
+  if (count < 0) throw DiagramError("a block's mode count must be >= 0");
+  modes_ = count;
+}
+
+const char* to_string(CrossingDirection direction) {
+  switch (direction) {
+    case CrossingDirection::kRising:
+      return "rising";
+    case CrossingDirection::kFalling:
+      return "falling";
+    case CrossingDirection::kEither:
+      return "either";
+  }
+  return "?";
 }
 
 }  // namespace flotilla

@@ -18,12 +18,21 @@
 // computed from its inputs) calls declare_outputs_per_port() and implements
 // output(ctx, port) instead: the diagram then schedules each port on its own, so
 // that wiring the state output back to the inputs is no algebraic loop.
+//
+// State events (zero crossings): a continuous block declares signed surfaces with
+// declare_zero_crossings() and computes them in zero_crossings(ctx, g) (g(t, x, u); it
+// must not allocate: CVODE's root finding calls it between steps). When one crosses zero
+// in its direction, the simulator stops at the crossing and calls on_zero_crossing(),
+// which may set the block's modes (declare_modes(): held between events; outputs() and
+// derivatives() read them and never re-test a discontinuous condition), reset its
+// continuous states, or end the run. docs/architecture.md, "State events".
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "framework/engine/context.hpp"
 #include "framework/engine/error.hpp"
+#include "framework/engine/event_context.hpp"
 #include "framework/engine/sample_time.hpp"
 
 namespace flotilla {
@@ -65,6 +74,9 @@ class Block {
   // True when initial_conditions() reads the inputs (e.g. a filter that starts at its input).
   bool initial_state_from_inputs() const { return initial_state_from_inputs_; }
   StateCoupling state_coupling() const { return state_coupling_; }
+  const std::vector<ZeroCrossingSurface>& zero_crossing_surfaces() const { return surfaces_; }
+  int zero_crossing_count() const { return static_cast<int>(surfaces_.size()); }
+  int mode_size() const { return modes_; }
 
   // Checks what the constructor declared as a whole, which no single declaration can: a
   // block has continuous state or a sample time, not both. Throws DiagramError naming the
@@ -86,6 +98,13 @@ class Block {
   // declared initial_state_from_inputs(); the simulator orders its initialisation
   // pass so that they are.
   virtual void initial_conditions(const Context& ctx, VectorMap x0, VectorMap xd0) const;
+  // The modes at the start (default: all zero), right after initial_conditions().
+  virtual void initial_modes(const Context& /*ctx*/, VectorMap /*modes*/) const {}
+  // g(t, x, u) of each declared surface, into g (one per surface). Must not allocate.
+  virtual void zero_crossings(const Context& /*ctx*/, std::span<double> /*g*/) const {}
+  // At a located crossing of one or more of the block's surfaces (event.crossings()):
+  // ctx shows the values at the crossing, before any handler of this event ran.
+  virtual void on_zero_crossing(const Context& /*ctx*/, EventContext& /*event*/) const {}
 
  protected:
   Block() = default;
@@ -99,6 +118,10 @@ class Block {
   void declare_discrete_state(int size, SampleTime sample_time);
   void declare_initial_state_from_inputs() { initial_state_from_inputs_ = true; }
   void declare_state_coupling(StateCoupling coupling) { state_coupling_ = coupling; }
+  void declare_zero_crossings(std::vector<ZeroCrossingSurface> surfaces) {
+    surfaces_ = std::move(surfaces);
+  }
+  void declare_modes(int count);
 
  private:
   std::vector<InputPort> inputs_;
@@ -109,6 +132,8 @@ class Block {
   bool initial_state_from_inputs_ = false;
   StateCoupling state_coupling_ = StateCoupling::kDense;
   bool outputs_per_port_ = false;
+  std::vector<ZeroCrossingSurface> surfaces_;
+  int modes_ = 0;
 };
 
 }  // namespace flotilla

@@ -26,20 +26,24 @@ struct SharedValues {
   double time = 0.0;
   const double* continuous_state = nullptr;
   const double* discrete_state = nullptr;
+  const double* modes = nullptr;  // every block's modes (see Block::declare_modes)
 };
 
 class Context {
  public:
   Context() = default;
   Context(const SharedValues* shared, std::span<const Slice> inputs, std::span<const Slice> outputs,
-          int state_offset, int state_size, int discrete_offset, int discrete_size)
+          int state_offset, int state_size, int discrete_offset, int discrete_size,
+          int mode_offset = 0, int mode_size = 0)
       : shared_(shared),
         inputs_(inputs),
         outputs_(outputs),
         state_offset_(state_offset),
         state_size_(state_size),
         discrete_offset_(discrete_offset),
-        discrete_size_(discrete_size) {}
+        discrete_size_(discrete_size),
+        mode_offset_(mode_offset),
+        mode_size_(mode_size) {}
 
   double time() const { return shared_->time; }
 
@@ -53,6 +57,8 @@ class Context {
   ConstVectorMap discrete_state() const {
     return {shared_->discrete_state + discrete_offset_, discrete_size_};
   }
+  // The block's modes, set by its zero-crossing handler and held between events.
+  ConstVectorMap modes() const { return {shared_->modes + mode_offset_, mode_size_}; }
 
  private:
   const SharedValues* shared_ = nullptr;
@@ -62,6 +68,8 @@ class Context {
   int state_size_ = 0;
   int discrete_offset_ = 0;
   int discrete_size_ = 0;
+  int mode_offset_ = 0;
+  int mode_size_ = 0;
 };
 
 }  // namespace flotilla

@@ -37,6 +37,10 @@ int cvode_rhs(realtype t, N_Vector y, N_Vector ydot, void* user_data) {
                                                        N_VGetArrayPointer(ydot));
 }
 
+int cvode_roots(realtype t, N_Vector y, realtype* g, void* user_data) {
+  return static_cast<CvodeIntegrator*>(user_data)->roots(t, N_VGetArrayPointer(y), g);
+}
+
 int cvode_sparse_jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix jacobian, void* user_data,
                           N_Vector tmp1, N_Vector tmp2, N_Vector /*tmp3*/) {
   return static_cast<CvodeIntegrator*>(user_data)->sparse_jacobian(t, y, fy, jacobian, tmp1, tmp2);
@@ -133,6 +137,7 @@ void CvodeIntegrator::reset(double t, std::span<const double> x) {
     if (settings_.max_step > 0.0)
       check(CVodeSetMaxStep(memory_.get(), settings_.max_step), "CVodeSetMaxStep");
     attach_linear_solver();
+    init_root_finding();
     initialized_ = true;
   } else {
     // The linear solver's counters restart at the first CVode call after a re-init, not
@@ -141,6 +146,7 @@ void CvodeIntegrator::reset(double t, std::span<const double> x) {
     check(CVodeReInit(memory_.get(), t, y_.get()), "CVodeReInit");
   }
   advanced_since_reset_ = false;
+  root_pending_ = false;
   t_reached_ = t;
   if (settings_.initial_step > 0.0)
     check(CVodeSetInitStep(memory_.get(), settings_.initial_step), "CVodeSetInitStep");
@@ -264,11 +270,44 @@ int CvodeIntegrator::sparse_jacobian(double t, N_Vector y, N_Vector fy, SUNMatri
   return 0;
 }
 
+// The system's zero-crossing surfaces, for CVODE's root finding (kept by CVodeReInit).
+void CvodeIntegrator::init_root_finding() {
+  const std::span<const int> directions = system_.zero_crossing_directions();
+  if (directions.empty()) return;
+  root_directions_.assign(directions.begin(), directions.end());
+  roots_found_.assign(directions.size(), 0);
+  const int count = static_cast<int>(directions.size());
+  check(CVodeRootInit(memory_.get(), count, cvode_roots), "CVodeRootInit");
+  check(CVodeSetRootDirection(memory_.get(), root_directions_.data()), "CVodeSetRootDirection");
+  // A surface that is zero at a restart (a ball on the floor) is inactive until it leaves
+  // zero: expected, not worth CVODE's warning.
+  check(CVodeSetNoInactiveRootWarn(memory_.get()), "CVodeSetNoInactiveRootWarn");
+}
+
 // CVODE's own steps toward the stop time (the next sample hit or the end of the run), one
 // per call, and the state at tout interpolated from the last one (CVodeGetDky): the steps
 // depend on the diagram and its sample hits, never on the output grid. (CV_NORMAL towards
-// each output time would estimate the first step from the first output time.)
-void CvodeIntegrator::advance(double tout, double tstop, std::span<double> x) {
+// each output time would estimate the first step from the first output time.) A step in
+// which CVODE locates a zero crossing ends the advance at the crossing, if it is not
+// beyond tout; else at tout, the crossing kept for the next advance.
+Integrator::Reached CvodeIntegrator::advance(double tout, double tstop, std::span<double> x) {
+  if (!root_pending_) step_to(tout, tstop);
+  if (root_pending_ && root_time_ <= tout) {
+    root_pending_ = false;
+    hand_out(y_.get(), x);
+    return {root_time_, true};
+  }
+  N_Vector at_tout = y_.get();
+  if (tout != t_reached_) {
+    check(CVodeGetDky(memory_.get(), tout, 0, output_.get()), "CVodeGetDky");
+    at_tout = output_.get();
+  }
+  hand_out(at_tout, x);
+  return {tout, false};
+}
+
+// CVODE's steps until one reaches tout (or tstop), or locates a zero crossing.
+void CvodeIntegrator::step_to(double tout, double tstop) {
   check(CVodeSetStopTime(memory_.get(), tstop), "CVodeSetStopTime");
   min_step_ = minimum_step(settings_, std::max(std::fabs(t_reached_), std::fabs(tout)));
   check(CVodeSetMinStep(memory_.get(), min_step_), "CVodeSetMinStep");
@@ -284,19 +323,26 @@ void CvodeIntegrator::advance(double tout, double tstop, std::span<double> x) {
     const int flag = CVode(memory_.get(), tstop, y_.get(), &reached, CV_ONE_STEP);
     if (flag < 0) fail(last_error_, flag);
     ++steps;
+    if (flag == CV_ROOT_RETURN) {
+      root_pending_ = true;
+      root_time_ = reached;
+      check(CVodeGetRootInfo(memory_.get(), roots_found_.data()), "CVodeGetRootInfo");
+      realtype step_end = reached;
+      check(CVodeGetCurrentTime(memory_.get(), &step_end), "CVodeGetCurrentTime");
+      t_reached_ = step_end;
+      return;
+    }
     t_reached_ = reached;
     if (flag == CV_TSTOP_RETURN) break;
   }
-  N_Vector at_tout = y_.get();
-  if (tout != t_reached_) {
-    check(CVodeGetDky(memory_.get(), tout, 0, output_.get()), "CVodeGetDky");
-    at_tout = output_.get();
-  }
-  const double* y = N_VGetArrayPointer(at_tout);
+}
+
+// Copies a state out of CVODE. CVODE accepts a step whose constraint violation is within
+// the tolerance, and the interpolating polynomial may dip below a step's values: a
+// non-negative state is handed out (to outputs, the log and a restart) clamped at 0.
+void CvodeIntegrator::hand_out(N_Vector from, std::span<double> x) const {
+  const double* y = N_VGetArrayPointer(from);
   std::copy(y, y + size_, x.begin());
-  // CVODE accepts a step whose constraint violation is within the tolerance, and the
-  // interpolating polynomial may dip below a step's values: a non-negative state is handed
-  // out (to outputs, the log and a restart) clamped at 0.
   const std::span<const double> constraints = system_.state_constraints();
   for (std::size_t i = 0; i < constraints.size(); ++i)
     if (constraints[i] > 0.0 && x[i] < 0.0) x[i] = 0.0;

@@ -18,13 +18,15 @@ class CvodeIntegrator final : public Integrator {
   CvodeIntegrator& operator=(const CvodeIntegrator&) = delete;
 
   void reset(double t, std::span<const double> x) override;
-  void advance(double tout, double tstop, std::span<double> x) override;
+  Reached advance(double tout, double tstop, std::span<double> x) override;
+  std::span<const int> zero_crossings_found() const override { return roots_found_; }
   void collect(RunStats& stats) const override;
 
   // Called by CVODE's error handler.
   void record_error(const char* function, const char* message);
   // Called by CVODE: the right-hand side, and the sparse Jacobian by grouped differences.
   int rhs(double t, const double* x, double* xdot) { return system_.rhs(t, x, xdot); }
+  int roots(double t, const double* x, double* g) { return system_.zero_crossings(t, x, g); }
   int sparse_jacobian(double t, _generic_N_Vector* y, _generic_N_Vector* fy,
                       _generic_SUNMatrix* jacobian, _generic_N_Vector* y_perturbed,
                       _generic_N_Vector* f_perturbed);
@@ -35,6 +37,9 @@ class CvodeIntegrator final : public Integrator {
   void attach_linear_solver();
   void set_tolerances_and_constraints();
   void set_direct_solver_frequencies();
+  void init_root_finding();
+  void step_to(double tout, double tstop);
+  void hand_out(_generic_N_Vector* from, std::span<double> x) const;
   [[noreturn]] void fail(const std::string& reason, int flag);
 
   SolverSettings settings_;
@@ -45,6 +50,12 @@ class CvodeIntegrator final : public Integrator {
   bool advanced_since_reset_ = false;  // CVode ran since the last (re)initialisation
   double t_reached_ = 0.0;             // where CVODE's last step ended
   double min_step_ = 0.0;              // the minimum step of the current advance()
+  // A zero crossing CVODE located beyond the tout of the advance() that found it (y_ holds
+  // the state there): handed out by the next advance() whose tout reaches it.
+  bool root_pending_ = false;
+  double root_time_ = 0.0;
+  std::vector<int> root_directions_;  // per surface, CVODE's convention
+  std::vector<int> roots_found_;      // per surface, of the last crossing located
   // Declared in the order they are made: freed in reverse, CVODE's memory first.
   SundialsHandle<_SUNContext> context_;
   SundialsHandle<_generic_N_Vector> y_;

@@ -24,6 +24,11 @@ class OdeSystem {
   // Per-state inequality constraints in CVODE's convention (0: none, 1: x >= 0), or
   // empty when there are none.
   virtual std::span<const double> state_constraints() const { return {}; }
+  // The zero-crossing surfaces for the integrator's root finding, one direction each in
+  // CVODE's convention (1: rising only, -1: falling only, 0: either); empty when none.
+  virtual std::span<const int> zero_crossing_directions() const { return {}; }
+  // The surfaces' values g(t, x) (one per direction); returns 0 (CVODE's convention).
+  virtual int zero_crossings(double /*t*/, const double* /*x*/, double* /*g*/) { return 0; }
 };
 
 class Integrator {
@@ -31,9 +36,19 @@ class Integrator {
   virtual ~Integrator() = default;
   // (Re)starts the integration at (t, x): at the start and after each discrete hit.
   virtual void reset(double t, std::span<const double> x) = 0;
-  // Integrates to tout, never stepping past tstop (>= tout), and writes x(tout).
-  // Throws SolverError with the time and the solver's reason on failure.
-  virtual void advance(double tout, double tstop, std::span<double> x) = 0;
+  // Where advance() stopped: at tout, or earlier at a located zero crossing.
+  struct Reached {
+    double time = 0.0;
+    bool at_zero_crossing = false;
+  };
+  // Integrates to tout, never stepping past tstop (>= tout), and writes x(tout); or, when
+  // a zero crossing of the system lies in (t, tout], stops at the first one and writes
+  // x there (zero_crossings_found() tells which). Throws SolverError with the time and
+  // the solver's reason on failure.
+  virtual Reached advance(double tout, double tstop, std::span<double> x) = 0;
+  // After advance() stopped at a zero crossing: per surface 1 (rising through zero), -1
+  // (falling) or 0 (no crossing).
+  virtual std::span<const int> zero_crossings_found() const { return {}; }
   // Adds this integrator's counters over its whole life (all resets) to stats.
   virtual void collect(RunStats& stats) const = 0;
 };

@@ -10,7 +10,7 @@ namespace {
 class NoStateIntegrator final : public Integrator {
  public:
   void reset(double, std::span<const double>) override {}
-  void advance(double, double, std::span<double>) override {}
+  Reached advance(double tout, double, std::span<double>) override { return {tout, false}; }
   void collect(RunStats&) const override {}
 };
 

@@ -34,7 +34,7 @@ void Rk4Integrator::call(double t, const double* x, double* xdot) {
   }
 }
 
-void Rk4Integrator::advance(double tout, double /*tstop*/, std::span<double> x) {
+Integrator::Reached Rk4Integrator::advance(double tout, double /*tstop*/, std::span<double> x) {
   const double span = tout - t_;
   if (span > 0.0) {
     const double ratio = span / step_;
@@ -61,6 +61,7 @@ void Rk4Integrator::advance(double tout, double /*tstop*/, std::span<double> x) 
     t_ = tout;
   }
   std::copy(x_.begin(), x_.end(), x.begin());
+  return {tout, false};
 }
 
 void Rk4Integrator::collect(RunStats& stats) const {

@@ -8,11 +8,12 @@ namespace flotilla {
 // Classical fourth-order Runge-Kutta with a fixed step h. An interval [t, tout]
 // is covered in n = ceil((tout - t) / h) equal steps (n = (tout - t) / h exactly
 // when h divides the interval), so outputs and discrete hits are landed on exactly.
+// It locates no zero crossings: the Simulator refuses rk4 for a diagram that has some.
 class Rk4Integrator final : public Integrator {
  public:
   Rk4Integrator(double step, OdeSystem& system, int size);
   void reset(double t, std::span<const double> x) override;
-  void advance(double tout, double tstop, std::span<double> x) override;
+  Reached advance(double tout, double tstop, std::span<double> x) override;
   void collect(RunStats& stats) const override;
 
  private:

@@ -19,6 +19,7 @@ struct RunStats {
   long nonlinear_convergence_failures = 0;
   long error_test_failures = 0;
   long discrete_hits = 0;  // event times at which discrete blocks ran
+  long events = 0;         // state events: rows of events.csv (one per block and event time)
   long reinitializations = 0;
   long output_rows = 0;
   double wall_seconds = 0.0;

@@ -15,6 +15,32 @@ class SignalSink {
   virtual void flush() {}
 };
 
+// Where a run's state events go, as they happen: one per block and event time, named
+// by the crossings (e.g. "falling"; framework/io/csv_sink.hpp writes DIR/events.csv).
+class EventSink {
+ public:
+  virtual ~EventSink() = default;
+  virtual void event(double time, const std::string& block, const std::string& what) = 0;
+  virtual void flush() {}
+};
+
+// Every event, in memory.
+class MemoryEventSink final : public EventSink {
+ public:
+  struct Event {
+    double time = 0.0;
+    std::string block;
+    std::string what;
+  };
+  void event(double time, const std::string& block, const std::string& what) override {
+    events_.push_back({time, block, what});
+  }
+  const std::vector<Event>& events() const { return events_; }
+
+ private:
+  std::vector<Event> events_;
+};
+
 // Every row, in memory.
 class MemorySink final : public SignalSink {
  public:

@@ -20,8 +20,14 @@ std::string to_string(RunResult::Status status) {
       return "failed";
     case RunResult::Status::kInterrupted:
       return "interrupted";
+    case RunResult::Status::kStopped:
+      return "stopped";
   }
   return "?";
+}
+
+bool ran_to_end(RunResult::Status status) {
+  return status == RunResult::Status::kCompleted || status == RunResult::Status::kStopped;
 }
 
 namespace {
@@ -32,13 +38,16 @@ bool same_time(double a, double b) {
   return std::fabs(a - b) <= 1e-12 * std::max({1.0, std::fabs(a), std::fabs(b)});
 }
 
-// The steps of `steps` (continuous blocks, in execution order) whose outputs some state
-// derivative reads, directly or through other outputs: walking backwards from the inputs
-// of the blocks with state, a step is kept when one of its ports is read, and then the
-// inputs it feeds through are read too. A step that computes all its block's ports reads
-// the inputs of every port.
-std::vector<OutputStep> derivative_steps(const System& system,
-                                         const std::vector<OutputStep>& steps) {
+}  // namespace
+
+// The steps of `steps` (continuous blocks, in execution order) whose outputs the blocks
+// marked in `readers` read (those with state: their derivatives; those with surfaces:
+// their zero crossings), directly or through other outputs: walking backwards from the
+// readers' inputs, a step is kept when one of its ports is read, and then the inputs it
+// feeds through are read too. A step that computes all its block's ports reads the inputs
+// of every port.
+std::vector<OutputStep> steps_read_by(const System& system, const std::vector<OutputStep>& steps,
+                                      const std::vector<char>& readers) {
   const auto& blocks = system.blocks();
   const std::vector<OutputStep> writer = system.signal_writers();
   std::vector<std::vector<char>> read(blocks.size());
@@ -52,7 +61,7 @@ std::vector<OutputStep> derivative_steps(const System& system,
     }
   };
   for (std::size_t b = 0; b < blocks.size(); ++b)
-    if (blocks[b].block->continuous_state_size() > 0)
+    if (readers[b] != 0)
       for (std::size_t i = 0; i < blocks[b].input_offsets.size(); ++i)
         mark_input(static_cast<int>(b), static_cast<int>(i));
   std::vector<OutputStep> kept;
@@ -71,8 +80,6 @@ std::vector<OutputStep> derivative_steps(const System& system,
   std::reverse(kept.begin(), kept.end());
   return kept;
 }
-
-}  // namespace
 
 Simulator::Simulator(const System& system, SolverSettings settings)
     : system_(system), settings_(std::move(settings)) {
@@ -98,17 +105,23 @@ Simulator::Simulator(const System& system, SolverSettings settings)
     for (std::size_t i = 0; i < sb.output_offsets.size(); ++i)
       output_slices_[b].push_back(
           {signals_.data() + sb.output_offsets[i], block.output_ports()[i].width});
+    mode_offsets_.push_back(static_cast<int>(modes_.size()));
+    modes_.resize(modes_.size() + static_cast<std::size_t>(block.mode_size()), 0.0);
     contexts_.emplace_back(&shared_, input_slices_[b], output_slices_[b], sb.state_offset,
                            block.continuous_state_size(), sb.discrete_offset,
-                           block.discrete_state_size());
+                           block.discrete_state_size(), mode_offsets_.back(), block.mode_size());
     if (block.continuous_state_size() > 0) stateful_blocks_.push_back(static_cast<int>(b));
     if (sb.sample_time_index >= 0)
       blocks_by_rate_[sb.sample_time_index].push_back(static_cast<int>(b));
   }
+  shared_.modes = modes_.data();
   for (const OutputStep& step : system_.execution_order())
     if (!blocks[step.block].block->is_discrete()) continuous_steps_.push_back(step);
-  rhs_steps_ = derivative_steps(system_, continuous_steps_);
+  std::vector<char> with_state(blocks.size(), 0);
+  for (int b : stateful_blocks_) with_state[b] = 1;
+  rhs_steps_ = steps_read_by(system_, continuous_steps_, with_state);
   gather_state_options();
+  gather_zero_crossings();
 }
 
 void Simulator::gather_state_options() {
@@ -221,6 +234,7 @@ void Simulator::initialize() {
   shared_.time = settings_.start_time;
   shared_.continuous_state = x_.data();
   shared_.discrete_state = xd_.data();
+  std::fill(modes_.begin(), modes_.end(), 0.0);
   std::vector<char> initialized(blocks.size(), 0);
   auto init_block = [&](int b) {
     if (initialized[b]) return;
@@ -230,6 +244,8 @@ void Simulator::initialize() {
     block.initial_conditions(
         contexts_[b], VectorMap(x_.data() + sb.state_offset, block.continuous_state_size()),
         VectorMap(xd_.data() + sb.discrete_offset, block.discrete_state_size()));
+    block.initial_modes(contexts_[b],
+                        VectorMap(modes_.data() + mode_offsets_[b], block.mode_size()));
   };
   for (const OutputStep& step : system_.initialization_order()) {
     init_block(step.block);
@@ -250,21 +266,6 @@ void Simulator::log_row(double t, const std::vector<LogColumn>& columns, SignalS
   for (std::size_t i = 0; i < columns.size(); ++i) row_[i] = signals_[columns[i].offset];
   sink.row(t, row_);
 }
-
-// The state of one run: the clock, each rate's next tick, the next output row.
-struct Simulator::RunState {
-  const std::vector<LogColumn>& columns;
-  SignalSink& sink;
-  RunResult& result;
-  std::unique_ptr<Integrator> integrator;
-  std::vector<std::int64_t> next_k;  // per rate: the tick of its next hit
-  std::int64_t log_index = 0;        // the next output row, at t0 + log_index * dt
-  double t = 0.0;
-
-  double log_time(const SolverSettings& s) const {
-    return s.start_time + static_cast<double>(log_index) * s.output_interval;
-  }
-};
 
 void Simulator::begin_log(const std::vector<LogColumn>& columns, SignalSink& sink) {
   std::vector<std::string> names;
@@ -357,6 +358,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
   RunState run{columns, sink, result, make_integrator(settings_, *this, system_.state_size()),
                first_ticks()};
   run.t = settings_.start_time;
+  run.events = options.events;
   try {
     initialize();
     run.integrator->reset(run.t, x_);
@@ -370,8 +372,12 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
       const double t_stop = std::min(next_hit(run), tf);
       double t_next = std::min(run.log_time(settings_), t_stop);
       if (same_time(t_next, t_stop)) t_next = t_stop;
-      run.integrator->advance(t_next, t_stop, x_);
-      run.t = t_next;
+      const Integrator::Reached reached = run.integrator->advance(t_next, t_stop, x_);
+      run.t = reached.time;
+      if (reached.at_zero_crossing && !zero_crossing_event(run)) {
+        result.status = RunResult::Status::kStopped;
+        break;
+      }
       event(run, false);
       if (options.progress) options.progress(run.t);
     }

@@ -12,7 +12,13 @@
 //     interpolated from them (CVodeGetDky), so the output interval never changes the
 //     trajectory;
 //  3. at a sample hit: outputs of continuous blocks and of the discrete blocks that
-//     hit, then their updates, then the integrator is re-initialised.
+//     hit, then their updates, then the integrator is re-initialised;
+//  4. at a zero crossing CVODE located (the blocks' surfaces, gathered into one vector
+//     for its root finding): the outputs at the crossing, then the handlers of the blocks
+//     whose surfaces crossed (in execution order; each sees the values before any
+//     handler of the event ran), the events logged, and the integrator re-initialised.
+//     A crossing at an output time or sample hit is handled first; the row and the hit
+//     then see its result (simulator_events.cpp).
 //
 // The right-hand side runs the sorted outputs of the continuous blocks that some state
 // derivative reads (directly or through other outputs), then the derivatives, through
@@ -36,14 +42,16 @@
 namespace flotilla {
 
 struct RunResult {
-  enum class Status { kCompleted, kFailed, kInterrupted };
+  enum class Status { kCompleted, kFailed, kInterrupted, kStopped };
   Status status = Status::kCompleted;
-  std::string message;  // why it failed
+  std::string message;  // why it failed or stopped
   double end_time = 0.0;
   RunStats stats;
 };
 
 std::string to_string(RunResult::Status status);
+// Completed, or ended by a block's request (kStopped): the run's output is whole.
+bool ran_to_end(RunResult::Status status);
 
 struct RunOptions {
   // Called with the current time after each step of the event loop, i.e. at every
@@ -53,7 +61,14 @@ struct RunOptions {
   // once set (e.g. by a SIGINT handler), the run stops there with status kInterrupted,
   // its log complete up to that time. An integration segment itself is not cut short.
   const std::atomic<bool>* interrupt = nullptr;
+  // Where the state events go as they happen (none: they are only counted).
+  EventSink* events = nullptr;
 };
+
+// The steps of `steps` (continuous blocks, in execution order) whose outputs the blocks
+// marked in `readers` (one flag per block) read, directly or through other outputs.
+std::vector<OutputStep> steps_read_by(const System& system, const std::vector<OutputStep>& steps,
+                                      const std::vector<char>& readers);
 
 class Simulator final : private OdeSystem {
  public:
@@ -75,12 +90,16 @@ class Simulator final : private OdeSystem {
   // Per-state atol and non-negativity from the blocks' "atol" and "nonnegative".
   std::span<const double> absolute_tolerances() const override { return absolute_tolerances_; }
   std::span<const double> state_constraints() const override { return constraints_; }
+  // Every block's zero-crossing surfaces, in block order, for the integrator's root finding.
+  std::span<const int> zero_crossing_directions() const override { return crossing_directions_; }
+  int zero_crossings(double t, const double* x, double* g) override;
 
   const SolverSettings& settings() const { return settings_; }
   // The values after the run (or the failure): for tests.
   const std::vector<double>& signals() const { return signals_; }
   const std::vector<double>& state() const { return x_; }
   const std::vector<double>& discrete_state() const { return xd_; }
+  const std::vector<double>& modes() const { return modes_; }
 
  private:
   int rhs(double t, const double* x, double* xdot) override;
@@ -89,12 +108,28 @@ class Simulator final : private OdeSystem {
   void gather_state_options();
   void note_non_finite(double t, const double* xdot);
   void log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink);
-  struct RunState;
+  // The state of one run: the clock, each rate's next tick, the next output row.
+  struct RunState {
+    const std::vector<LogColumn>& columns;
+    SignalSink& sink;
+    RunResult& result;
+    std::unique_ptr<Integrator> integrator;
+    std::vector<std::int64_t> next_k;  // per rate: the tick of its next hit
+    std::int64_t log_index = 0;        // the next output row, at t0 + log_index * dt
+    double t = 0.0;
+    EventSink* events = nullptr;  // where state events go (RunOptions::events)
+
+    double log_time(const SolverSettings& s) const {
+      return s.start_time + static_cast<double>(log_index) * s.output_interval;
+    }
+  };
   void begin_log(const std::vector<LogColumn>& columns, SignalSink& sink);
   std::vector<std::int64_t> first_ticks() const;
   double next_hit(const RunState& run) const;
   void event(RunState& run, bool outputs_ready);
   void discrete_updates(RunState& run);
+  void gather_zero_crossings();
+  bool zero_crossing_event(RunState& run);
 
   const System& system_;
   SolverSettings settings_;
@@ -118,6 +153,13 @@ class Simulator final : private OdeSystem {
   std::vector<double> constraints_;               // per state (1: >= 0), empty if none
   std::vector<double> initial_x_;                 // the state after initialisation
   NonFiniteSource non_finite_;                    // where the right-hand side last was not finite
+  std::vector<double> modes_;                     // every block's modes
+  std::vector<int> mode_offsets_;                 // per block: its first mode in modes_
+  std::vector<int> crossing_offsets_;             // per block: its first surface in g
+  std::vector<int> crossing_directions_;          // per surface, CVODE's convention
+  std::vector<int> crossing_blocks_;              // blocks with surfaces, in execution order
+  std::vector<OutputStep> crossing_steps_;        // the outputs the surfaces read
+  std::vector<Crossing> crossings_;               // the crossings of one block at an event
 };
 
 }  // namespace flotilla

@@ -109,6 +109,8 @@ std::string structural_difference(const SystemBlock& a, const SystemBlock& b) {
            " continuous states instead of " + std::to_string(x.continuous_state_size());
   if (x.discrete_state_size() != y.discrete_state_size()) return "its discrete state size differs";
   if (x.sample_time() != y.sample_time()) return "its sample time differs";
+  if (x.zero_crossing_count() != y.zero_crossing_count() || x.mode_size() != y.mode_size())
+    return "its zero crossings or modes differ";
   if (x.state_coupling() != y.state_coupling() || x.outputs_per_port() != y.outputs_per_port() ||
       x.initial_state_from_inputs() != y.initial_state_from_inputs())
     return "its declared structure differs";

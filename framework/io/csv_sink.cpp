@@ -62,4 +62,40 @@ void CsvSink::fail() const {
               (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
 }
 
+CsvEventSink::CsvEventSink(const std::string& path)
+    : out_(path, std::ios::binary | std::ios::trunc), path_(path) {
+  if (!out_) fail();
+  out_ << "time,block,event\n";
+  flush();
+}
+
+void CsvEventSink::event(double time, const std::string& block, const std::string& what) {
+  line_.clear();
+  append_number(line_, time);
+  line_ += ',';
+  line_ += block;
+  line_ += ',';
+  line_ += what;
+  line_ += '\n';
+  out_ << line_;
+}
+
+void CsvEventSink::flush() {
+  errno = 0;
+  out_.flush();
+  if (!out_) fail();
+}
+
+void CsvEventSink::close() {
+  errno = 0;
+  out_.close();
+  if (!out_) fail();
+}
+
+void CsvEventSink::fail() const {
+  const int error = errno;
+  throw Error("cannot write '" + path_ + "'" +
+              (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
+}
+
 }  // namespace flotilla

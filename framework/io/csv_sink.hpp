@@ -30,6 +30,25 @@ class CsvSink final : public SignalSink {
   long rows_since_flush_ = 0;
 };
 
+// Writes DIR/events.csv as the run goes: "time,block,event", then one row per block and
+// state event (e.g. "1.4278431229270645,ball,falling"), times in the same shortest
+// round-trip form as CsvSink's, flushed after each event time.
+class CsvEventSink final : public EventSink {
+ public:
+  explicit CsvEventSink(const std::string& path);
+  void event(double time, const std::string& block, const std::string& what) override;
+  void flush() override;
+  // Flushes and closes the file; throws Error if anything could not be written.
+  void close();
+
+ private:
+  [[noreturn]] void fail() const;
+
+  std::ofstream out_;
+  std::string path_;
+  std::string line_;
+};
+
 // Appends the shortest round-trip decimal form of x to out.
 void append_number(std::string& out, double x);
 

@@ -34,6 +34,7 @@ Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const Run
       {"nonlinear_convergence_failures", st.nonlinear_convergence_failures},
       {"error_test_failures", st.error_test_failures},
       {"discrete_hits", st.discrete_hits},
+      {"events", st.events},
       {"reinitializations", st.reinitializations},
       {"output_rows", st.output_rows},
       {"wall_seconds", st.wall_seconds},

@@ -185,7 +185,7 @@ ComparisonResult run_comparison(const ComparisonRequest& request) {
     stats << "| " << choice << " | " << to_string(run.status) << " | " << st.steps << " | "
           << st.rhs_evaluations << " | " << st.jacobian_evaluations << " | "
           << cell(Json(st.wall_seconds)) << " |\n";
-    if (run.status != RunResult::Status::kCompleted) {
+    if (!ran_to_end(run.status)) {
       result.all_completed = false;
       if (run.status == RunResult::Status::kInterrupted) break;  // the later choices not run
       continue;

@@ -39,13 +39,20 @@ void check_run_limits(const LoadedDiagram& diagram, const SolverSettings& settin
 
 namespace {
 
-// Moves a complete run's files over the previous run's: the log, the metrics (or, without
-// them, the previous run's metrics.json is removed), and run.json last, so that a folder's
+// Moves a complete run's files over the previous run's: the log, the events (a diagram
+// with zero crossings) and the metrics (without them, the previous run's events.csv and
+// metrics.json are removed), and run.json last, so that a folder's
 // run.json is always that of a complete run whose files are all in place. Until then the
 // previous run's files are untouched.
-void publish_complete_run(const fs::path& dir, bool with_metrics) {
+void publish_complete_run(const fs::path& dir, bool with_metrics, bool with_events) {
   const auto path = [&](const char* name) { return (dir / name).string(); };
   move_into_place(path("signals.csv.partial"), path("signals.csv"));
+  if (with_events) {
+    move_into_place(path("events.csv.partial"), path("events.csv"));
+  } else {
+    std::error_code ec;
+    fs::remove(path("events.csv"), ec);
+  }
   if (with_metrics) {
     move_into_place(path("metrics.json.partial"), path("metrics.json"));
   } else {
@@ -70,29 +77,36 @@ RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& s
   // killed) leaves its files marked partial next to them.
   const fs::path dir(directory);
   std::error_code ec;  // what an earlier run that did not complete left describes that run
-  for (const char* stale : {"run.json.partial", "metrics.json.partial"})
+  for (const char* stale : {"run.json.partial", "metrics.json.partial", "events.csv.partial"})
     fs::remove(dir / stale, ec);
   const std::string signals_partial = (dir / "signals.csv.partial").string();
   RunResult result;
   MemorySink memory;  // the log the metrics read, kept only when there are metrics
+  const bool with_events = !simulator.zero_crossing_directions().empty();
   {
     CsvSink csv(signals_partial);
+    // DIR/events.csv(.partial) only for a diagram with zero crossings: the others' folders
+    // hold what they always did.
+    std::optional<CsvEventSink> events;
+    RunOptions with_log = options;
+    if (with_events) with_log.events = &events.emplace((dir / "events.csv.partial").string());
     if (diagram.metrics.empty()) {
-      result = simulator.run(columns, csv, options);
+      result = simulator.run(columns, csv, with_log);
     } else {
       TeeSink both(csv, memory);
-      result = simulator.run(columns, both, options);
+      result = simulator.run(columns, both, with_log);
     }
     csv.close();
+    if (events) events->close();
   }
   write_file((dir / "run.json.partial").string(),
              run_report(diagram, settings, result).dump(2) + "\n");
-  if (result.status != RunResult::Status::kCompleted) return result;
+  if (!ran_to_end(result.status)) return result;
   const bool with_metrics = !diagram.metrics.empty();
   if (with_metrics)
     write_file((dir / "metrics.json.partial").string(),
                compute_metrics(diagram.metrics, table_of(memory)).dump(2) + "\n");
-  publish_complete_run(dir, with_metrics);
+  publish_complete_run(dir, with_metrics, with_events);
   return result;
 }
 

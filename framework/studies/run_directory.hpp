@@ -11,7 +11,8 @@
 
 namespace flotilla {
 
-// Runs and writes DIR/signals.csv and DIR/run.json (creating DIR), and DIR/metrics.json
+// Runs and writes DIR/signals.csv and DIR/run.json (creating DIR), DIR/events.csv (as the
+// run goes) when the diagram has zero crossings, and DIR/metrics.json
 // when the diagram defines metrics and the run completed (computed from the log in
 // memory, the same numbers that signals.csv holds). A failed or interrupted run still
 // writes the first two: the rows logged until then, and why it stopped.

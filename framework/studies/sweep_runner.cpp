@@ -227,7 +227,7 @@ CaseResult SweepRunner::run(const SweepCase& c, const RunOptions& options) {
     const RunResult run = sim.run(resolve_log(d.system, d.log), sink, options);
     result.steps = run.stats.steps;
     result.interrupted = run.status == RunResult::Status::kInterrupted;
-    if (run.status != RunResult::Status::kCompleted) {
+    if (!ran_to_end(run.status)) {
       result.message = run.message;
     } else {
       std::vector<MetricSpec> wanted;
