@@ -176,17 +176,24 @@ void Simulator::compute_outputs(const std::vector<OutputStep>& steps, bool at_hi
   }
 }
 
-int Simulator::rhs(double t, const double* x, double* xdot) {
-  shared_.time = t;
-  shared_.continuous_state = x;
+// The outputs of `steps` at the current values, nothing skipped (the right-hand side's and
+// the root function's: allocates nothing).
+void Simulator::run_steps(const std::vector<OutputStep>& steps) {
   const auto& blocks = system_.blocks();
-  for (const OutputStep& step : rhs_steps_) {
+  for (const OutputStep& step : steps) {
     const Block& block = *blocks[step.block].block;
     if (step.port < 0)
       block.outputs(contexts_[step.block]);
     else
       block.output(contexts_[step.block], step.port);
   }
+}
+
+int Simulator::rhs(double t, const double* x, double* xdot) {
+  shared_.time = t;
+  shared_.continuous_state = x;
+  const auto& blocks = system_.blocks();
+  run_steps(rhs_steps_);
   for (int b : stateful_blocks_) {
     const SystemBlock& sb = blocks[b];
     sb.block->derivatives(contexts_[b],

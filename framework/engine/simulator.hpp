@@ -104,6 +104,7 @@ class Simulator final : private OdeSystem {
  private:
   int rhs(double t, const double* x, double* xdot) override;
   void compute_outputs(const std::vector<OutputStep>& steps, bool at_hit);
+  void run_steps(const std::vector<OutputStep>& steps);
   void initialize();
   void gather_state_options();
   void note_non_finite(double t, const double* xdot);

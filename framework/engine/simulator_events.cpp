@@ -75,13 +75,7 @@ int Simulator::zero_crossings(double t, const double* x, double* g) {
   shared_.time = t;
   shared_.continuous_state = x;
   const auto& blocks = system_.blocks();
-  for (const OutputStep& step : crossing_steps_) {
-    const Block& block = *blocks[step.block].block;
-    if (step.port < 0)
-      block.outputs(contexts_[step.block]);
-    else
-      block.output(contexts_[step.block], step.port);
-  }
+  run_steps(crossing_steps_);
   for (int b : crossing_blocks_) {
     const Block& block = *blocks[b].block;
     block.zero_crossings(contexts_[b],

@@ -14,20 +14,38 @@ void append_number(std::string& out, double x) {
   out.append(buffer, end);
 }
 
-CsvSink::CsvSink(const std::string& path)
+OutputFile::OutputFile(const std::string& path)
     : out_(path, std::ios::binary | std::ios::trunc), path_(path) {
   if (!out_) fail();
 }
 
-CsvSink::~CsvSink() {
+OutputFile::~OutputFile() {
   if (out_.is_open()) out_.flush();
+}
+
+void OutputFile::flush() {
+  errno = 0;
+  out_.flush();
+  if (!out_) fail();
+}
+
+void OutputFile::close() {
+  errno = 0;
+  out_.close();
+  if (!out_) fail();
+}
+
+void OutputFile::fail() const {
+  const int error = errno;
+  throw Error("cannot write '" + path_ + "'" +
+              (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
 }
 
 void CsvSink::begin(const std::vector<std::string>& columns) {
   line_ = "time";
   for (const auto& c : columns) line_ += "," + c;
   line_ += "\n";
-  out_ << line_;
+  file_.write(line_);
   flush();
 }
 
@@ -39,34 +57,18 @@ void CsvSink::row(double time, std::span<const double> values) {
     append_number(line_, v);
   }
   line_ += '\n';
-  out_ << line_;
+  file_.write(line_);
   if (++rows_since_flush_ >= 256) flush();
 }
 
 void CsvSink::flush() {
-  errno = 0;
-  out_.flush();
   rows_since_flush_ = 0;
-  if (!out_) fail();
+  file_.flush();
 }
 
-void CsvSink::close() {
-  errno = 0;
-  out_.close();
-  if (!out_) fail();
-}
-
-void CsvSink::fail() const {
-  const int error = errno;
-  throw Error("cannot write '" + path_ + "'" +
-              (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
-}
-
-CsvEventSink::CsvEventSink(const std::string& path)
-    : out_(path, std::ios::binary | std::ios::trunc), path_(path) {
-  if (!out_) fail();
-  out_ << "time,block,event\n";
-  flush();
+CsvEventSink::CsvEventSink(const std::string& path) : file_(path) {
+  file_.write("time,block,event\n");
+  file_.flush();
 }
 
 void CsvEventSink::event(double time, const std::string& block, const std::string& what) {
@@ -77,25 +79,7 @@ void CsvEventSink::event(double time, const std::string& block, const std::strin
   line_ += ',';
   line_ += what;
   line_ += '\n';
-  out_ << line_;
-}
-
-void CsvEventSink::flush() {
-  errno = 0;
-  out_.flush();
-  if (!out_) fail();
-}
-
-void CsvEventSink::close() {
-  errno = 0;
-  out_.close();
-  if (!out_) fail();
-}
-
-void CsvEventSink::fail() const {
-  const int error = errno;
-  throw Error("cannot write '" + path_ + "'" +
-              (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
+  file_.write(line_);
 }
 
 }  // namespace flotilla

@@ -6,19 +6,16 @@
 
 namespace flotilla {
 
-// Writes "time,<columns>" then one row per output time, each number in the
-// shortest form that reads back to the same double (std::to_chars), so that a
-// file is byte-identical across runs and loses no precision. Rows are flushed
-// regularly, so that a run that fails midway keeps what it logged; a write that fails
-// (a full disk) throws Error naming the file.
-class CsvSink final : public SignalSink {
+// A file written as a run goes: flush() and close() throw Error naming it and the reason
+// (a full disk) if anything could not be written. The destructor flushes what it can.
+class OutputFile {
  public:
-  explicit CsvSink(const std::string& path);
-  ~CsvSink() override;
-  void begin(const std::vector<std::string>& columns) override;
-  void row(double time, std::span<const double> values) override;
-  void flush() override;
-  // Flushes and closes the file; throws Error if anything could not be written.
+  explicit OutputFile(const std::string& path);
+  ~OutputFile();
+  OutputFile(const OutputFile&) = delete;
+  OutputFile& operator=(const OutputFile&) = delete;
+  void write(const std::string& text) { out_ << text; }
+  void flush();
   void close();
 
  private:
@@ -26,6 +23,24 @@ class CsvSink final : public SignalSink {
 
   std::ofstream out_;
   std::string path_;
+};
+
+// Writes "time,<columns>" then one row per output time, each number in the
+// shortest form that reads back to the same double (std::to_chars), so that a
+// file is byte-identical across runs and loses no precision. Rows are flushed
+// regularly, so that a run that fails midway keeps what it logged; a write that fails
+// (a full disk) throws Error naming the file.
+class CsvSink final : public SignalSink {
+ public:
+  explicit CsvSink(const std::string& path) : file_(path) {}
+  void begin(const std::vector<std::string>& columns) override;
+  void row(double time, std::span<const double> values) override;
+  void flush() override;
+  // Flushes and closes the file; throws Error if anything could not be written.
+  void close() { file_.close(); }
+
+ private:
+  OutputFile file_;
   std::string line_;
   long rows_since_flush_ = 0;
 };
@@ -37,15 +52,12 @@ class CsvEventSink final : public EventSink {
  public:
   explicit CsvEventSink(const std::string& path);
   void event(double time, const std::string& block, const std::string& what) override;
-  void flush() override;
+  void flush() override { file_.flush(); }
   // Flushes and closes the file; throws Error if anything could not be written.
-  void close();
+  void close() { file_.close(); }
 
  private:
-  [[noreturn]] void fail() const;
-
-  std::ofstream out_;
-  std::string path_;
+  OutputFile file_;
   std::string line_;
 };
 
