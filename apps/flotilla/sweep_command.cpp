@@ -36,13 +36,16 @@ void SweepOptions::add_to(CLI::App& app) {
 
 namespace {
 
-// Rank 0 locks DIR (OutputLock: a second sweep into it is refused); every rank learns
-// whether it could, so that none starts on a folder another sweep is using.
+// Rank 0 checks DIR (check_output_folder, which may make and remove it to see that it can)
+// and locks it (OutputLock: a second sweep into it is refused); every rank learns whether
+// it could, so that none starts on a folder another sweep is using. Only rank 0 checks: a
+// rank removing the folder it made for the check raced rank 0 opening the lock file.
 std::optional<OutputLock> lock_output(const std::string& out, CaseDistribution& ranks) {
   std::optional<OutputLock> lock;
   std::string refused;
   if (ranks.rank() == 0) {
     try {
+      check_output_folder(out, "--out");
       lock.emplace(out);
     } catch (const Error& e) {
       refused = e.what();
@@ -71,7 +74,6 @@ void print_case(const SweepOptions& options, const SweepSpec& spec, const SweepC
 
 int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
   const auto start = std::chrono::steady_clock::now();
-  check_output_folder(options.out, "--out");
   SweepSpec spec = load_sweep(options.file);
   spec.command_line.t_final = options.t_final;
   if (options.seeds) spec.seed_count = *options.seeds;
