@@ -1,10 +1,19 @@
 cmake_minimum_required(VERSION 3.22)
-project(flotilla VERSION 0.1.0 LANGUAGES CXX)
+project(flotilla VERSION 0.2.0 LANGUAGES CXX)
+# The plugin ABI (cmake/version.hpp.in): raised whenever Block, Context, BlockType or the
+# plugin entry point change, so that a plugin built against another one is refused.
+set(FLOTILLA_PLUGIN_ABI_VERSION 1)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# The engine and the blocks are shared libraries, so that a plugin (a shared library of
+# block types, framework/engine/plugin.hpp) registers into the same registry as the
+# command line's; everything else is linked statically, position-independent.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
@@ -33,6 +42,11 @@ find_package(SUNDIALS 6.4 REQUIRED CONFIG)
 
 add_library(flotilla_warnings INTERFACE)
 target_compile_options(flotilla_warnings INTERFACE -Wall -Wextra -Wpedantic)
+# Calls inside a shared library bind to its own functions (and may be inlined), as in a
+# static one: GCC otherwise assumes that any exported function may be interposed.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(flotilla_warnings INTERFACE -fno-semantic-interposition)
+endif()
 # GCC 12 reports false -Wrestrict positives inside libstdc++'s string concatenation at -O2
 # (GCC bug 105329); the warning says nothing about our code there.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
@@ -47,15 +61,21 @@ endif()
 # the build's test suite if a file includes a layer above its own.
 #  engine:  blocks, the built System, the builder, registry, simulator and integrators.
 file(GLOB FLOTILLA_ENGINE_SOURCES CONFIGURE_DEPENDS framework/engine/*.cpp)
-add_library(flotilla_engine STATIC ${FLOTILLA_ENGINE_SOURCES})
-target_include_directories(flotilla_engine PUBLIC ${PROJECT_SOURCE_DIR})
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/generated/framework/engine/version.hpp
+               @ONLY)
+add_library(flotilla_engine SHARED ${FLOTILLA_ENGINE_SOURCES})
+set_target_properties(flotilla_engine PROPERTIES EXPORT_NAME engine VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_include_directories(flotilla_engine PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}> $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/flotilla>)
 target_link_libraries(flotilla_engine
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
          SUNDIALS::cvode_shared SUNDIALS::nvecserial_shared
          SUNDIALS::sunlinsoldense_shared SUNDIALS::sunlinsolspgmr_shared
          SUNDIALS::sunlinsolklu_shared SUNDIALS::sunmatrixdense_shared
          SUNDIALS::sunmatrixsparse_shared SUNDIALS::sunnonlinsolfixedpoint_shared
-  PRIVATE flotilla_warnings)
+  PRIVATE flotilla_warnings ${CMAKE_DL_LIBS})
 #  io:      JSON diagrams (reading, parameters and expressions, the loader), CSV, run.json,
 #           describe and graph.
 file(GLOB FLOTILLA_IO_SOURCES CONFIGURE_DEPENDS framework/io/*.cpp)
@@ -78,13 +98,23 @@ if(FLOTILLA_MODEL_SOURCES)
                         PRIVATE flotilla_warnings)
 endif()
 
-# The block library: an object library, so that every block's static registration is linked.
+# The built-in blocks: a shared library whose blocks register themselves when it is loaded
+# (blocks/builtin_blocks.hpp keeps it linked).
 file(GLOB_RECURSE FLOTILLA_BLOCK_SOURCES CONFIGURE_DEPENDS blocks/*.cpp)
-add_library(flotilla_blocks OBJECT ${FLOTILLA_BLOCK_SOURCES})
+add_library(flotilla_blocks SHARED ${FLOTILLA_BLOCK_SOURCES})
+set_target_properties(flotilla_blocks PROPERTIES EXPORT_NAME blocks VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(flotilla_blocks PUBLIC flotilla_engine PRIVATE flotilla_warnings)
 if(TARGET flotilla_models)
-  target_link_libraries(flotilla_blocks PUBLIC flotilla_models)
+  target_link_libraries(flotilla_blocks PRIVATE flotilla_models)
 endif()
+
+# BlockHarness (framework/testing/): drives one block alone, for unit tests of a block.
+file(GLOB FLOTILLA_TESTING_SOURCES CONFIGURE_DEPENDS framework/testing/*.cpp)
+add_library(flotilla_testing SHARED ${FLOTILLA_TESTING_SOURCES})
+set_target_properties(flotilla_testing PROPERTIES EXPORT_NAME testing VERSION ${PROJECT_VERSION}
+                      SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(flotilla_testing PUBLIC flotilla_engine PRIVATE flotilla_warnings)
 
 # Diagram generators (formations of N vessels), used by the command line and the benchmark.
 file(GLOB FLOTILLA_GENERATOR_SOURCES CONFIGURE_DEPENDS generators/*.cpp)
@@ -114,8 +144,13 @@ if(FLOTILLA_WITH_MPI)
   endif()
 endif()
 
+# Plugins for the tests and the benchmark (a good one, and those the loader refuses).
+add_subdirectory(tests/plugins)
+
 # The hand-fused baseline of the five-vessel formation and the benchmark program (bench/).
 add_subdirectory(bench)
+
+include(cmake/install.cmake)
 
 if(FLOTILLA_BUILD_TESTS)
   enable_testing()

@@ -13,6 +13,10 @@ if(FLOTILLA_BENCH_SOURCES)
   add_executable(flotilla_bench ${FLOTILLA_BENCH_SOURCES})
   target_link_libraries(flotilla_bench PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
                         flotilla_warnings)
+  target_include_directories(flotilla_bench PRIVATE ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(flotilla_bench PRIVATE
+    FLOTILLA_BENCH_PLUGIN="$<TARGET_FILE:flotilla_test_plugin>")
+  add_dependencies(flotilla_bench flotilla_test_plugin)
   foreach(optional_library flotilla_generators flotilla_baseline)
     if(TARGET ${optional_library})
       target_link_libraries(flotilla_bench PRIVATE ${optional_library})

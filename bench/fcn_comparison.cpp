@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "bench/null_sink.hpp"
+#include "bench/rhs_timing.hpp"
 #include "bench/timing.hpp"
 #include "framework/engine/simulator.hpp"
 #include "framework/io/json_loader.hpp"
@@ -20,21 +21,6 @@ struct Diagram {
   std::vector<double> per_rhs;  // seconds per right-hand side
   RunStats stats;
 };
-
-// Seconds per right-hand side of `sim` near the state x, over `calls` calls.
-double time_rhs(Simulator& sim, double t, std::vector<double> x, int calls) {
-  std::vector<double> xdot(x.size());
-  double sink = 0.0;
-  const auto start = std::chrono::steady_clock::now();
-  for (int k = 0; k < calls; ++k) {
-    x[static_cast<std::size_t>(k) % x.size()] += 1e-12;  // nothing can be hoisted out
-    sim.evaluate_rhs(t, x.data(), xdot.data());
-    sink += xdot[0];
-  }
-  const double seconds = seconds_since(start) / calls;
-  if (sink == 0.123456789) std::printf(" ");  // keeps the results used
-  return seconds;
-}
 
 bool measure(Diagram& d, const FcnComparisonOptions& options, std::ostream& out) {
   {
@@ -54,7 +40,7 @@ bool measure(Diagram& d, const FcnComparisonOptions& options, std::ostream& out)
   Simulator sim(d.loaded.system, short_run);
   CountingSink sink;
   sim.run({}, sink);
-  d.per_rhs.push_back(time_rhs(sim, short_run.final_time, sim.state(), options.rhs_calls));
+  d.per_rhs.push_back(seconds_per_rhs(sim, short_run.final_time, sim.state(), options.rhs_calls));
   return true;
 }
 

@@ -6,19 +6,25 @@
 
 #include "bench/baseline_comparison.hpp"
 #include "bench/fcn_comparison.hpp"
+#include "bench/plugin_comparison.hpp"
 #include "bench/scaling.hpp"
+#include "blocks/builtin_blocks.hpp"
 #include "framework/engine/error.hpp"
 
 int main(int argc, char** argv) {
+  flotilla::link_builtin_blocks();
   CLI::App app{
       "flotilla_bench: diagram against hand-fused baseline, formation scaling, and the Fcn block "
-      "against primitive blocks"};
+      "against primitive blocks, a plugin's block against the compiled-in one"};
   flotilla::bench::BaselineComparisonOptions comparison;
   flotilla::bench::ScalingOptions scaling;
   flotilla::bench::FcnComparisonOptions fcn;
   bool skip_comparison = false;
   bool skip_scaling = false;
   bool skip_fcn = false;
+  flotilla::bench::PluginComparisonOptions plugin;
+  plugin.plugin = FLOTILLA_BENCH_PLUGIN;
+  bool skip_plugin = false;
   app.add_option("--repeats", comparison.repeats, "runs of the diagram and of the baseline each")
       ->check(CLI::PositiveNumber);
   app.add_option("--t-final", comparison.t_final, "horizon of the five-vessel runs [s]")
@@ -40,6 +46,12 @@ int main(int argc, char** argv) {
   app.add_flag("--skip-fcn", skip_fcn, "no Fcn block against primitive blocks");
   app.add_option("--fcn-rhs-calls", fcn.rhs_calls, "calls per timing of the Fcn comparison")
       ->check(CLI::PositiveNumber);
+  app.add_flag("--skip-plugin", skip_plugin, "no plugin block against the compiled-in one");
+  app.add_option("--plugin", plugin.plugin, "the test plugin of the plugin comparison")
+      ->capture_default_str();
+  app.add_option("--plugin-rhs-calls", plugin.rhs_calls,
+                 "calls per timing of the plugin comparison")
+      ->check(CLI::PositiveNumber);
   CLI11_PARSE(app, argc, argv);
   try {
     bool ok = true;
@@ -48,6 +60,8 @@ int main(int argc, char** argv) {
     if (!skip_scaling) ok = flotilla::bench::measure_scaling(scaling, std::cout) && ok;
     if (!skip_fcn && !(skip_comparison && skip_scaling)) std::cout << "\n";
     if (!skip_fcn) ok = flotilla::bench::compare_fcn_with_blocks(fcn, std::cout) && ok;
+    if (!skip_plugin) std::cout << "\n";
+    if (!skip_plugin) ok = flotilla::bench::compare_plugin_with_compiled(plugin, std::cout) && ok;
     return ok ? 0 : 2;
   } catch (const flotilla::Error& e) {
     std::cerr << "flotilla_bench: error: " << e.what() << "\n";

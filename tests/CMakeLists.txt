@@ -2,11 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 file(GLOB_RECURSE FLOTILLA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
-file(GLOB FLOTILLA_TEST_SUPPORT CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/framework/testing/*.cpp
-     ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+file(GLOB FLOTILLA_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(flotilla_tests ${FLOTILLA_TEST_SOURCES} ${FLOTILLA_TEST_SUPPORT})
-target_link_libraries(flotilla_tests PRIVATE flotilla_blocks flotilla_framework GTest::gtest_main
-                      flotilla_warnings)
+target_link_libraries(flotilla_tests PRIVATE flotilla_blocks flotilla_testing flotilla_framework
+                      GTest::gtest_main flotilla_warnings)
 target_include_directories(flotilla_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(flotilla_tests PRIVATE
   FLOTILLA_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -16,7 +15,12 @@ foreach(optional_library flotilla_generators flotilla_baseline)
     target_link_libraries(flotilla_tests PRIVATE ${optional_library})
   endif()
 endforeach()
-add_dependencies(flotilla_tests flotilla)
+# The test plugins (tests/plugins/CMakeLists.txt), by their folder.
+target_compile_definitions(flotilla_tests PRIVATE
+  FLOTILLA_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:flotilla_test_plugin>")
+add_dependencies(flotilla_tests flotilla flotilla_test_plugin flotilla_test_plugin_other_abi
+                 flotilla_test_plugin_clash_builtin flotilla_test_plugin_clash_plugin
+                 flotilla_test_plugin_throws flotilla_test_plugin_static flotilla_test_not_a_plugin)
 gtest_discover_tests(flotilla_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The diagram schema: every diagrams/**/*.json validates against schema/diagram.schema.json,
@@ -43,7 +47,8 @@ if(FLOTILLA_CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/apps/*.cpp ${PROJECT_SOURCE_DIR}/apps/*.hpp
        ${PROJECT_SOURCE_DIR}/generators/*.cpp ${PROJECT_SOURCE_DIR}/generators/*.hpp
        ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
-       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp)
+       ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+       ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/examples/*.hpp)
   add_test(NAME style.clang_format
            COMMAND ${FLOTILLA_CLANG_FORMAT} --dry-run --Werror ${FLOTILLA_FORMATTED_SOURCES})
 endif()
@@ -58,3 +63,12 @@ add_test(NAME layering.includes_point_one_way
 add_test(NAME layering.file_and_function_sizes
          COMMAND ${FLOTILLA_SYSTEM_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_sizes.py
                  ${PROJECT_SOURCE_DIR} framework generators)
+
+# The installed package: `cmake --install` into a temporary prefix, examples/custom_block
+# built against it (find_package(Flotilla)), its unit test and its diagram (a plugin)
+# run with the installed flotilla and checked against the closed form.
+add_test(NAME install.custom_block_example
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/custom_block_example.sh
+                 ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${CMAKE_CXX_FLAGS}"
+                 "${CMAKE_EXE_LINKER_FLAGS}")
+set_tests_properties(install.custom_block_example PROPERTIES TIMEOUT 900)

@@ -14,9 +14,12 @@
 #include "apps/flotilla/options.hpp"
 #include "apps/flotilla/progress.hpp"
 #include "apps/flotilla/sweep_command.hpp"
+#include "blocks/builtin_blocks.hpp"
 #include "framework/engine/error.hpp"
 #include "framework/engine/message_text.hpp"
+#include "framework/engine/plugins.hpp"
 #include "framework/engine/registry.hpp"
+#include "framework/engine/version.hpp"
 #include "framework/io/describe.hpp"
 #include "framework/io/output_paths.hpp"
 #include "framework/io/run_output.hpp"
@@ -149,6 +152,8 @@ int blocks_command(const std::string& only) {
     if (!only.empty() && t->name != only) continue;
     found = true;
     std::cout << t->name << "  [" << t->category << "]  " << t->summary << "\n";
+    if (const std::string origin = registry.origin(t->name); !origin.empty())
+      std::cout << "    from plugin " << origin << "\n";
     for (const auto& p : t->inputs)
       std::cout << "    in   " << p.name << " (" << p.width << "): " << p.doc << "\n";
     for (const auto& p : t->outputs)
@@ -185,6 +190,17 @@ int check_standard_output(int code) {
 int flotilla_main(int argc, char** argv) {
   CLI::App app{"flotilla: block-diagram simulation with CVODE, from JSON diagram files"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("flotilla ") + flotilla::kFlotillaVersion +
+                                        " (plugin ABI " +
+                                        std::to_string(FLOTILLA_PLUGIN_ABI_VERSION) + ")");
+  // Plugins (docs/extending.md), before any command or after it: `flotilla run --plugin F`.
+  std::vector<std::string> plugins;
+  app.add_option("--plugin", plugins,
+                 "load block types from this plugin (a shared library; a relative name not "
+                 "found from the working folder is searched in FLOTILLA_PLUGIN_PATH); "
+                 "repeatable")
+      ->type_name("FILE");
+  app.fallthrough();
 
   flotilla::cli::DiagramOptions run_diagram;
   flotilla::cli::SolverOptions run_solver;
@@ -247,6 +263,13 @@ int flotilla_main(int argc, char** argv) {
   }
 
   try {
+    for (const auto& p : plugins) {
+      try {
+        flotilla::load_plugin(flotilla::find_plugin(p, ""));
+      } catch (const flotilla::DiagramError& e) {
+        throw flotilla::DiagramError(std::string("--plugin: ") + e.what());
+      }
+    }
     if (*run) return run_command(run_diagram, run_solver, run_limits.limits, out_dir);
     if (*compare)
       return compare_command(compare_diagram, compare_solver, compare_limits.limits, compare_dir,
@@ -302,5 +325,6 @@ int flotilla_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flotilla::link_builtin_blocks();
   return check_standard_output(flotilla_main(argc, argv));
 }

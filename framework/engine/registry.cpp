@@ -42,10 +42,43 @@ Registry& Registry::global() {
 }
 
 bool Registry::add(BlockType type) {
+  if (capture_ != nullptr) {
+    capture_->push_back(std::move(type));
+    return true;
+  }
   const std::string name = type.name;
   if (!types_.emplace(name, std::move(type)).second)
     throw std::logic_error("block type '" + name + "' registered twice");
   return true;
+}
+
+void Registry::add_plugin_types(std::vector<BlockType> types, const std::string& origin) {
+  std::map<std::string, std::size_t> seen;
+  for (std::size_t i = 0; i < types.size(); ++i) {
+    const std::string& name = types[i].name;
+    const std::string where = "plugin '" + origin + "'";
+    if (name.empty()) throw DiagramError(where + " registers a block type with an empty name");
+    if (!types[i].make)
+      throw DiagramError(where + " registers block type '" + shown(name) + "' without a factory");
+    if (!seen.emplace(name, i).second)
+      throw DiagramError(where + " registers block type '" + shown(name) + "' twice");
+    if (find(name) != nullptr)
+      throw DiagramError(where + " registers block type '" + shown(name) + "', which " +
+                         (this->origin(name).empty()
+                              ? std::string("is built in")
+                              : "plugin '" + this->origin(name) + "' registered already") +
+                         ": a type name is unique (rename the plugin's type)");
+  }
+  for (auto& type : types) {
+    const std::string name = type.name;
+    origins_.emplace(name, origin);
+    types_.emplace(name, std::move(type));
+  }
+}
+
+std::string Registry::origin(const std::string& name) const {
+  auto it = origins_.find(name);
+  return it == origins_.end() ? std::string() : it->second;
 }
 
 const BlockType* Registry::find(const std::string& name) const {

@@ -11,8 +11,9 @@
 //       .inputs = {{"u", "n", "input"}}, .outputs = {{"y", "rows of K", "K u"}},
 //       .make = [](const Params& p) { return std::make_unique<Gain>(p.matrix("gain")); }});
 //
-// Block libraries are linked as object libraries, so these static registrations
-// are never dropped by the linker.
+// The built-in blocks are one shared library whose registrations run when it is loaded
+// (blocks/builtin_blocks.hpp). A plugin's types are added by the plugin loader
+// (framework/engine/plugins.hpp), all of a plugin's or none, with their origin.
 //
 // Inport and Outport, the ports of a subsystem file, are registered here (category
 // "subsystem") for their documentation and as known type names; the diagram loader makes
@@ -55,8 +56,19 @@ class Registry {
  public:
   static Registry& global();
 
+  // Adds a built-in type (a static registration). Throws std::logic_error for a name
+  // registered twice. While a plugin is being opened (capture_registrations), a plugin's
+  // own static registrations are collected for the plugin loader instead.
   bool add(BlockType type);
+  // Adds the types of the plugin at `origin`, all of them or, when one's name is already
+  // a type (built in or another plugin's) or appears twice, none: throws DiagramError
+  // naming the type and where the existing one comes from.
+  void add_plugin_types(std::vector<BlockType> types, const std::string& origin);
+  // Sends add()'s registrations to `sink` until called again with nullptr.
+  void capture_registrations(std::vector<BlockType>* sink) { capture_ = sink; }
   const BlockType* find(const std::string& name) const;
+  // Where type `name` comes from: "" for a built-in type, else its plugin file's path.
+  std::string origin(const std::string& name) const;
   std::vector<const BlockType*> all() const;  // sorted by name
 
   // Makes a block of `type` from `params`. Throws DiagramError for an unknown type, an
@@ -68,6 +80,8 @@ class Registry {
 
  private:
   std::map<std::string, BlockType> types_;
+  std::map<std::string, std::string> origins_;  // the plugins' types: name -> plugin file
+  std::vector<BlockType>* capture_ = nullptr;
 };
 
 }  // namespace flotilla

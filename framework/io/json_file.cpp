@@ -4,7 +4,10 @@
 #include <map>
 #include <vector>
 
+#include <filesystem>
+
 #include "framework/engine/error.hpp"
+#include "framework/engine/search_path.hpp"
 #include "framework/engine/user_files.hpp"
 
 namespace flotilla {
@@ -182,6 +185,20 @@ Json parse_command_line_value(const std::string& text) {
   }
   check_duplicate_keys(text, "'" + text + "'");
   return parsed;
+}
+
+std::string find_diagram_file(const std::string& including_file, const std::string& relative,
+                              const SourceLocation& at) {
+  // "." for a file in the working folder: the name is then normalized as a subsystem's.
+  std::string folder;
+  if (!including_file.empty()) {
+    folder = std::filesystem::path(including_file).parent_path().string();
+    if (folder.empty()) folder = ".";
+  }
+  const SearchResult found = find_on_search_path(relative, folder, kDiagramPathVariable);
+  if (!found.found && !search_path_folders(kDiagramPathVariable).empty())
+    throw DiagramError(at, "'" + shown(relative) + "' does not exist: looked " + found.looked_in);
+  return found.path;
 }
 
 }  // namespace flotilla

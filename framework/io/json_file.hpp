@@ -14,6 +14,14 @@ namespace flotilla {
 // the file, with line and column in the message. `what` names the file's role ("diagram").
 Json read_json_file(const std::string& path, const std::string& what = "JSON file");
 
+// The diagram file `relative` that `including_file` names (a subsystem, an $include; for
+// the diagram a command names, `including_file` is ""): next to it, else in FLOTILLA_PATH
+// (framework/engine/search_path.hpp). When it is nowhere and FLOTILLA_PATH is set, throws
+// DiagramError at `at` saying where it looked; else returns the path next to it, for the
+// read to report what is there.
+std::string find_diagram_file(const std::string& including_file, const std::string& relative,
+                              const SourceLocation& at);
+
 // Parses a command-line value: JSON if it parses ("3", "[1,2]"), else an expression ("2*pi").
 Json parse_command_line_value(const std::string& text);
 

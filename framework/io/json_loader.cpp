@@ -9,6 +9,7 @@
 #include "framework/engine/format.hpp"
 #include "framework/engine/log_columns.hpp"
 #include "framework/engine/parameters_in_scope.hpp"
+#include "framework/engine/plugins.hpp"
 #include "framework/engine/registry.hpp"
 #include "framework/io/figure_spec.hpp"
 #include "framework/io/json_shape.hpp"
@@ -34,7 +35,7 @@ Json read_diagram_file(const std::string& file, const SourceLocation* included_a
   }
   check_object(root, SourceLocation{file, ""}, "a diagram object with \"blocks\"",
                {"$schema", "name", "description", "parameters", "blocks", "connections", "variants",
-                "log", "solver", "metrics", "figures", "comment"});
+                "log", "solver", "metrics", "figures", "plugins", "comment"});
   return root;
 }
 
@@ -82,6 +83,7 @@ class Loader {
     }
     out.system = std::move(builder_).build();
     out.variants = variants_.chosen();
+    out.plugins = plugins_;
     check_against_log(out);
     return out;
   }
@@ -106,6 +108,7 @@ class Loader {
                            "subsystems nested more than " + std::to_string(kMaxSubsystemDepth) +
                                " files deep (the outermost: " + stack_.front() + ")");
       stack_.push_back(canonical);
+      load_plugins(root, file);
       Scope scope(file, Scope::declarations(root, file), std::move(bound), std::move(overrides));
       if (!root.contains("blocks"))
         throw DiagramError(SourceLocation{file, "/"}, "missing \"blocks\" (an array of blocks)");
@@ -129,6 +132,27 @@ class Loader {
     } catch (DiagramError& e) {
       e.locate_if_unlocated(SourceLocation{file, ""});
       throw;
+    }
+  }
+
+  // The file's "plugins": each named relative to the file's folder (or found in
+  // FLOTILLA_PLUGIN_PATH) and loaded before its blocks are made.
+  void load_plugins(const Json& root, const std::string& file) {
+    if (!root.contains("plugins")) return;
+    const SourceLocation at{file, "/plugins"};
+    const Json& names = array_at(root, "plugins", SourceLocation{file, ""});
+    const std::string folder = std::filesystem::path(file).parent_path().string();
+    for (std::size_t i = 0; i < names.size(); ++i) {
+      const SourceLocation entry = at / ("/" + std::to_string(i));
+      if (!names[i].is_string())
+        throw DiagramError(entry, "expected a plugin file name, got " + type_name(names[i]));
+      try {
+        const LoadedPlugin& plugin = load_plugin(find_plugin(names[i].get<std::string>(), folder));
+        if (std::find(plugins_.begin(), plugins_.end(), plugin.path) == plugins_.end())
+          plugins_.push_back(plugin.path);
+      } catch (const DiagramError& e) {
+        throw DiagramError(entry, e.what());
+      }
     }
   }
 
@@ -192,7 +216,7 @@ class Loader {
   void declare_subsystem(FileContext& here, const Json& spec, const SourceLocation& at,
                          const std::string& name, const Json& params, LocalBlock& local) {
     local.kind = Kind::kSubsystem;
-    local.file = subsystem_file(here.file, string_at(spec, "subsystem", at));
+    local.file = find_diagram_file(here.file, string_at(spec, "subsystem", at), at / "/subsystem");
     const auto variants = variant_bindings(spec, at);
     const Json sub_root = read_diagram_file(local.file, &at);
     check_bindings(sub_root, local.file, params, variants, at);
@@ -400,8 +424,9 @@ class Loader {
 
   const LoadOptions& options_;
   DiagramBuilder builder_;
-  std::vector<std::string> stack_;  // the canonical paths of the files being loaded
-  std::int64_t blocks_ = 0;         // the blocks declared so far (count_block)
+  std::vector<std::string> stack_;    // the canonical paths of the files being loaded
+  std::vector<std::string> plugins_;  // the plugins its files load, canonical, in order
+  std::int64_t blocks_ = 0;           // the blocks declared so far (count_block)
   VariantSelector variants_;
 };
 
@@ -410,7 +435,7 @@ class Loader {
 LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options) {
   Loader loader(options);
   try {
-    return loader.load(path);
+    return loader.load(find_diagram_file("", path, SourceLocation{path, ""}));
   } catch (DiagramError& e) {
     // Errors without a location (the builder's loops, Params of the solver) are the file's.
     e.locate_if_unlocated(SourceLocation{path, ""});

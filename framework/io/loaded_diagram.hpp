@@ -52,6 +52,7 @@ struct LoadedDiagram {
   Json parameters = Json::object();                      // the top-level parameters, evaluated
   std::vector<MetricSpec> metrics;                       // what a run reports (metrics.json)
   Json figures = Json::object();                         // figures of comparisons, by variant
+  std::vector<std::string> plugins;                      // the plugin files its files load
 };
 
 }  // namespace flotilla

@@ -129,9 +129,10 @@ Json Scope::include(const Json& value, const std::string& pointer) {
   if (value.size() != 1 || !target.is_string())
     throw DiagramError(SourceLocation{file_, pointer},
                        "expected {\"$include\": \"file.json\"} and nothing else");
-  const fs::path included = fs::path(file_).parent_path() / target.get<std::string>();
+  const std::string included =
+      find_diagram_file(file_, target.get<std::string>(), {file_, pointer + "/$include"});
   try {
-    return read_json_file(included.lexically_normal().string());
+    return read_json_file(included);
   } catch (const DiagramError& e) {
     throw DiagramError(SourceLocation{file_, pointer + "/$include"}, e.what());
   }

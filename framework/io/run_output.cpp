@@ -6,6 +6,8 @@
 #include <fstream>
 
 #include "framework/engine/error.hpp"
+#include "framework/engine/plugins.hpp"
+#include "framework/engine/version.hpp"
 
 namespace flotilla {
 
@@ -13,6 +15,7 @@ namespace fs = std::filesystem;
 
 Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const RunResult& result) {
   Json report;
+  report["flotilla_version"] = kFlotillaVersion;
   report["diagram"] = diagram.file;
   if (!diagram.name.empty()) report["name"] = diagram.name;
   report["status"] = to_string(result.status);
@@ -73,6 +76,13 @@ Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const Run
   for (const auto& v : diagram.variants) variants[v.path] = v.choice;
   report["variants"] = variants;
   report["parameters"] = diagram.parameters;
+  // The plugins of the diagram's files and of the command line (--plugin), with the
+  // Flotilla each was built against.
+  Json plugins = Json::array();
+  for (const LoadedPlugin& p : loaded_plugins())
+    plugins.push_back(
+        {{"file", p.path}, {"built_against", p.flotilla_version}, {"types", p.types}});
+  report["plugins"] = std::move(plugins);
   report["size"] = {{"blocks", diagram.system.blocks().size()},
                     {"continuous_states", diagram.system.state_size()},
                     {"discrete_states", diagram.system.discrete_state_size()},

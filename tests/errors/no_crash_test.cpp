@@ -172,7 +172,9 @@ TEST(ErrorsNoCrash, MutatedExamplesLoadOrThrowAFlotillaError) {
     const std::string name = fs::relative(file, dir.path()).string();
     const std::vector<fs::path> includers =
         is_top_level ? std::vector<fs::path>{} : including(name);
-    if (!is_top_level) EXPECT_FALSE(includers.empty()) << name << " is included by no example";
+    if (!is_top_level) {
+      EXPECT_FALSE(includers.empty()) << name << " is included by no example";
+    }
     for (const Mutant& m : mutants_of(original)) {
       write_file(file, m.text);
       const std::string what = name + ": " + m.description;

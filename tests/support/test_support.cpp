@@ -54,13 +54,18 @@ std::string temp_dir(const std::string& name) {
 }
 
 CommandResult run_flotilla(const std::string& arguments) {
+  return run_flotilla(arguments, "");
+}
+
+CommandResult run_flotilla(const std::string& arguments, const std::string& environment) {
   static int counter = 0;
   const std::string dir =
       temp_dir("cmd_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   const std::string out = dir + "/out.txt";
   const std::string err = dir + "/err.txt";
-  const std::string cmd = "cd '" + source_dir() + "' && '" + flotilla_binary() + "' " + arguments +
-                          " > '" + out + "' 2> '" + err + "' < /dev/null";
+  const std::string cmd =
+      "cd '" + source_dir() + "' && env -u FLOTILLA_PATH -u FLOTILLA_PLUGIN_PATH " + environment +
+      " '" + flotilla_binary() + "' " + arguments + " > '" + out + "' 2> '" + err + "' < /dev/null";
   const int status = std::system(cmd.c_str());
   CommandResult r;
   if (WIFEXITED(status)) {

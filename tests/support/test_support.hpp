@@ -20,6 +20,9 @@ struct CommandResult {
 
 // Runs `flotilla <arguments>` through the shell, capturing standard output and error.
 CommandResult run_flotilla(const std::string& arguments);
+// The same with `environment` ("FLOTILLA_PATH=/a FLOTILLA_PLUGIN_PATH=", through env(1));
+// FLOTILLA_PATH and FLOTILLA_PLUGIN_PATH are unset unless it sets them.
+CommandResult run_flotilla(const std::string& arguments, const std::string& environment);
 
 std::string read_file(const std::string& path);
 
