@@ -136,6 +136,12 @@ PANEL = {"series": [{"choice": "a", "x": "time", "y": "t"}]}
 # (label, document, whether `flotilla check` can load it on its own)
 VALID = [
     ("minimal diagram", {"blocks": []}, True),
+    # Not loadable here: the plugin is the out-of-tree example's (examples/custom_block).
+    ("a plugin's block type in a file that names plugins",
+     {"plugins": ["libship_blocks.so"],
+      "blocks": [{"name": "ship", "type": "NomotoShip", "params": {"K": 0.5, "T": 10}}],
+      "variants": {"v": {"default": "a", "choices": {"a": {"blocks": [
+          {"name": "other", "type": "NomotoShip", "params": {"K": 1, "T": 1}}]}}}}}, False),
     ("a clock", diagram(), True),
     ("expressions everywhere", {
         "$schema": "../schema/diagram.schema.json",
@@ -404,6 +410,12 @@ WRONG = [
     ("block without type or subsystem", diagram({"name": "c"})),
     ("block with type and subsystem", diagram({"name": "c", "type": "Clock", "subsystem": "sub.json"})),
     ("unknown block type", diagram({"name": "c", "type": "Clok"})),
+    ("unknown block type in a variant's choice, without plugins",
+     {"blocks": [], "variants": {"v": {"default": "a", "choices": {"a": {"blocks": [
+         {"name": "c", "type": "Clok"}]}}}}}),
+    ("plugins not an array", {"plugins": "libx.so", "blocks": []}),
+    ("an empty plugin name", {"plugins": [""], "blocks": []}),
+    ("a plugin name not a string", {"plugins": [3], "blocks": []}),
     ("block name starting with a digit", diagram({"name": "1c", "type": "Clock"})),
     ("block name with a dot", diagram({"name": "c.d", "type": "Clock"})),
     ("unknown key in a block", diagram({"name": "c", "type": "Clock", "parameters": {}})),
@@ -612,10 +624,10 @@ def check_block_types(schema, binary):
         return
     definitions = schema.get("definitions", {})
     block = definitions.get("block", {})
-    enum = block.get("properties", {}).get("type", {}).get("enum")
+    enum = definitions.get("builtinBlockType", {}).get("enum")
     if not isinstance(enum, list):
         report("schema block types = `flotilla blocks` types", False,
-               "the schema has no definitions/block/properties/type/enum")
+               "the schema has no definitions/builtinBlockType/enum")
         return
     missing = sorted(set(listed) - set(enum))
     extra = sorted(set(enum) - set(listed))
@@ -693,8 +705,11 @@ def main(argv):
     jsonschema.Draft7Validator.check_schema(sweep_schema)
     sweep_validator = jsonschema.Draft7Validator(sweep_schema)
     files = []
-    for directory, _, names in os.walk(os.path.join(root, "diagrams")):
-        files += [os.path.join(directory, n) for n in names if n.endswith(".json")]
+    # The diagrams, and those of the out-of-tree example (examples/*/diagrams).
+    for top in ["diagrams"] + [os.path.join("examples", e, "diagrams")
+                               for e in sorted(os.listdir(os.path.join(root, "examples")))]:
+        for directory, _, names in os.walk(os.path.join(root, top)):
+            files += [os.path.join(directory, n) for n in names if n.endswith(".json")]
     report("diagram files found under diagrams/", bool(files), f"{len(files)} files")
     for path in sorted(files):
         label = os.path.relpath(path, root)
