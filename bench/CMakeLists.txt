@@ -7,9 +7,11 @@ if(FLOTILLA_BASELINE_SOURCES)
                         PRIVATE flotilla_warnings)
 endif()
 
-# The benchmark program: diagram against baseline, and formations of N vessels.
+# The benchmark program: diagram against baseline, and formations of N vessels. No test runs
+# it; the sanitized build (scripts/test.sh --sanitize) leaves it out.
+option(FLOTILLA_BUILD_BENCHMARK "Build flotilla_bench" ON)
 file(GLOB FLOTILLA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-if(FLOTILLA_BENCH_SOURCES)
+if(FLOTILLA_BENCH_SOURCES AND FLOTILLA_BUILD_BENCHMARK)
   add_executable(flotilla_bench ${FLOTILLA_BENCH_SOURCES})
   target_link_libraries(flotilla_bench PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
                         flotilla_warnings)

@@ -11,8 +11,9 @@ if [[ "${1:-}" == "--sanitize" ]]; then
   flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
   # -O1, as the sanitizers' authors advise: the instrumented code compiles in about half
   # the time of -O3 and still runs fast enough.
+  # No benchmark program: no test runs it.
   bash scripts/build.sh -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" \
-    -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG"
+    -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DFLOTILLA_BUILD_BENCHMARK=OFF
   export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
   export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 elif [[ -n "${1:-}" ]]; then

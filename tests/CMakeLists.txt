@@ -21,6 +21,15 @@ target_compile_definitions(flotilla_tests PRIVATE
 add_dependencies(flotilla_tests flotilla flotilla_test_plugin flotilla_test_plugin_other_abi
                  flotilla_test_plugin_clash_builtin flotilla_test_plugin_clash_plugin
                  flotilla_test_plugin_throws flotilla_test_plugin_static flotilla_test_not_a_plugin)
+# A sanitized build (scripts/test.sh --sanitize) instruments the code under test (the
+# libraries, the command line, the plugins) with AddressSanitizer and
+# UndefinedBehaviorSanitizer, and the tests' own code with AddressSanitizer only. The test
+# files were 55% of the sanitized build's compile time (1097 of 1979 CPU seconds), and
+# UndefinedBehaviorSanitizer's checks of their expanded test macros about 45% of each
+# (tests/blocks/catalog_test.cpp: 39 s with both, 22 s with AddressSanitizer alone).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+  target_compile_options(flotilla_tests PRIVATE -fno-sanitize=undefined)
+endif()
 gtest_discover_tests(flotilla_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The diagram schema: every diagrams/**/*.json validates against schema/diagram.schema.json,
