@@ -1,10 +1,10 @@
 #include "framework/io/json_file.hpp"
 
 #include <algorithm>
-#include <map>
-#include <vector>
-
 #include <filesystem>
+#include <map>
+#include <utility>
+#include <vector>
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/search_path.hpp"
@@ -98,6 +98,87 @@ std::string pointer_of(const std::vector<OpenValue>& open) {
   return pointer;
 }
 
+// Builds the document as nlohmann's own DOM parser does (Json::parse), except that an
+// object's keys are appended: ordered_json's insertion searches the keys already there, so
+// an object of n keys cost n^2/2 comparisons (100000 parameters: 14 s). Two equal keys are
+// both kept here and refused after the parse (check_duplicate_keys).
+class AppendingDomBuilder {
+ public:
+  using number_integer_t = Json::number_integer_t;
+  using number_unsigned_t = Json::number_unsigned_t;
+  using number_float_t = Json::number_float_t;
+  using string_t = Json::string_t;
+  using binary_t = Json::binary_t;
+
+  explicit AppendingDomBuilder(Json& root) : root_(root) {}
+
+  bool null() { return add(nullptr); }
+  bool boolean(bool value) { return add(value); }
+  bool number_integer(number_integer_t value) { return add(value); }
+  bool number_unsigned(number_unsigned_t value) { return add(value); }
+  bool number_float(number_float_t value, const string_t& /*text*/) { return add(value); }
+  bool string(string_t& value) { return add(std::move(value)); }
+  bool binary(binary_t& value) { return add(std::move(value)); }
+  bool start_object(std::size_t /*size*/) { return open(Json::value_t::object); }
+  bool key(string_t& name) {
+    Json::object_t& object = open_.back()->get_ref<Json::object_t&>();
+    object.emplace_back(std::move(name), nullptr);
+    element_ = &object.back().second;
+    return true;
+  }
+  bool end_object() { return close(); }
+  bool start_array(std::size_t /*size*/) { return open(Json::value_t::array); }
+  bool end_array() { return close(); }
+  // The parser's error (a parse_error, or out_of_range for a number beyond a double),
+  // thrown as Json::parse throws it.
+  template <class Exception>
+  bool parse_error(std::size_t /*position*/, const std::string& /*token*/, const Exception& e) {
+    throw e;
+  }
+
+ private:
+  template <class Value>
+  bool add(Value&& value) {
+    place(std::forward<Value>(value));
+    return true;
+  }
+  // The value at its place: the root, the end of the open array, or the open object's
+  // last key.
+  template <class Value>
+  Json* place(Value&& value) {
+    if (open_.empty()) {
+      root_ = Json(std::forward<Value>(value));
+      return &root_;
+    }
+    if (open_.back()->is_array()) {
+      open_.back()->get_ref<Json::array_t&>().emplace_back(std::forward<Value>(value));
+      return &open_.back()->get_ref<Json::array_t&>().back();
+    }
+    *element_ = Json(std::forward<Value>(value));
+    return element_;
+  }
+  bool open(Json::value_t type) {
+    open_.push_back(place(type));
+    return true;
+  }
+  bool close() {
+    open_.pop_back();
+    return true;
+  }
+
+  Json& root_;
+  std::vector<Json*> open_;
+  Json* element_ = nullptr;
+};
+
+// Json::parse(text) in time linear in the keys (AppendingDomBuilder); throws as it does.
+Json parse_appending_keys(const std::string& text) {
+  Json parsed;
+  AppendingDomBuilder builder(parsed);
+  Json::sax_parse(text, &builder);
+  return parsed;
+}
+
 // nlohmann keeps the last of two equal keys of an object; a file that says a thing twice
 // is refused instead, at the object's pointer with the line and column of both. `text` is
 // valid JSON (it has been parsed), so a light scan suffices: the strings, brackets, commas.
@@ -156,7 +237,7 @@ Json read_json_file(const std::string& path, const std::string& what) {
                                  ": a NUL byte (JSON text holds none; is this a binary file?)");
   Json parsed;
   try {
-    parsed = Json::parse(text);
+    parsed = parse_appending_keys(text);
   } catch (const Json::out_of_range& e) {
     const std::string what = e.what();
     throw DiagramError(
@@ -177,7 +258,7 @@ Json parse_command_line_value(const std::string& text) {
                        std::to_string(kMaxNesting) + " levels");
   Json parsed;
   try {
-    parsed = Json::parse(text);
+    parsed = parse_appending_keys(text);
   } catch (const Json::out_of_range& e) {
     throw DiagramError("'" + text + "': a number does not fit a double");
   } catch (const Json::parse_error&) {
