@@ -24,6 +24,24 @@ class EventSink {
   virtual void flush() {}
 };
 
+// Hands every event to two sinks: a run's events.csv and the caller's.
+class TeeEventSink final : public EventSink {
+ public:
+  TeeEventSink(EventSink& first, EventSink& second) : first_(first), second_(second) {}
+  void event(double time, const std::string& block, const std::string& what) override {
+    first_.event(time, block, what);
+    second_.event(time, block, what);
+  }
+  void flush() override {
+    first_.flush();
+    second_.flush();
+  }
+
+ private:
+  EventSink& first_;
+  EventSink& second_;
+};
+
 // Every event, in memory.
 class MemoryEventSink final : public EventSink {
  public:

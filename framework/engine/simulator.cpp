@@ -390,6 +390,12 @@ void Simulator::restart_if_changed(RunState& run) {
 
 RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink,
                          const RunOptions& options) {
+  if (options.also_log != nullptr) {
+    TeeSink both(sink, *options.also_log);
+    RunOptions rest = options;
+    rest.also_log = nullptr;
+    return run(columns, both, rest);
+  }
   const auto wall_start = std::chrono::steady_clock::now();
   RunResult result;
   const double tf = settings_.final_time;

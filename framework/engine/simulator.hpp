@@ -65,6 +65,9 @@ struct RunOptions {
   const std::atomic<bool>* interrupt = nullptr;
   // Where the state events go as they happen (none: they are only counted).
   EventSink* events = nullptr;
+  // A second sink that receives every row the run logs, besides the one `run` is given
+  // (the Python API's arrays next to a run's signals.csv).
+  SignalSink* also_log = nullptr;
 };
 
 // Two event times closer than this are one event (the output grid and a sample hit

@@ -224,8 +224,11 @@ void check_duplicate_keys(const std::string& text, const std::string& file) {
 }  // namespace
 
 Json read_json_file(const std::string& path, const std::string& what) {
+  return parse_json_text(read_regular_file(path, what), path);
+}
+
+Json parse_json_text(const std::string& text, const std::string& path) {
   const SourceLocation file{path, ""};
-  const std::string text = read_regular_file(path, what);
   if (nesting_depth(text) > kMaxNesting)
     throw DiagramError(
         file, "arrays and objects nested deeper than " + std::to_string(kMaxNesting) + " levels");

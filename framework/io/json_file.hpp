@@ -14,6 +14,10 @@ namespace flotilla {
 // the file, with line and column in the message. `what` names the file's role ("diagram").
 Json read_json_file(const std::string& path, const std::string& what = "JSON file");
 
+// Parses JSON text as read_json_file parses a file's (the same limits and checks), with
+// errors located at `path` (a file name for messages: the Python API's load_dict).
+Json parse_json_text(const std::string& text, const std::string& path);
+
 // The diagram file `relative` that `including_file` names (a subsystem, an $include; for
 // the diagram a command names, `including_file` is ""): next to it, else in FLOTILLA_PATH
 // (framework/engine/search_path.hpp). When it is nowhere and FLOTILLA_PATH is set, throws

@@ -11,6 +11,7 @@
 #include "framework/engine/parameters_in_scope.hpp"
 #include "framework/engine/plugins.hpp"
 #include "framework/engine/registry.hpp"
+#include "framework/io/diagram_file.hpp"
 #include "framework/io/figure_spec.hpp"
 #include "framework/io/json_shape.hpp"
 #include "framework/io/parameter_scope.hpp"
@@ -22,22 +23,6 @@ namespace flotilla {
 namespace {
 
 using Kind = LocalBlock::Kind;
-
-// Reads a diagram file and checks that it is an object with a diagram's keys. A file that
-// cannot be read is reported at `included_at` (the subsystem instance) when there is one.
-Json read_diagram_file(const std::string& file, const SourceLocation* included_at = nullptr) {
-  Json root;
-  try {
-    root = read_json_file(file, included_at == nullptr ? "diagram" : "subsystem file");
-  } catch (const DiagramError& e) {
-    if (included_at == nullptr) throw;
-    throw DiagramError(*included_at / "/subsystem", e.what());
-  }
-  check_object(root, SourceLocation{file, ""}, "a diagram object with \"blocks\"",
-               {"$schema", "name", "description", "parameters", "blocks", "connections", "variants",
-                "log", "solver", "metrics", "figures", "plugins", "comment"});
-  return root;
-}
 
 // One file of the diagram as it is loaded: where it is, its instance path, its parameters.
 struct FileContext {
@@ -57,10 +42,12 @@ class Loader {
  public:
   explicit Loader(const LoadOptions& options) : options_(options), variants_(options.variants) {}
 
-  LoadedDiagram load(const std::string& path) {
+  // Loads the file at `path`, or `given` (its text already parsed) as if it were that file.
+  LoadedDiagram load(const std::string& path, const Json* given = nullptr) {
     LoadedDiagram out;
     out.file = path;
-    const Json root = read_diagram_file(path);
+    if (given != nullptr) check_diagram_keys(*given, path);
+    const Json root = given != nullptr ? *given : read_diagram_file(path);
     const std::vector<std::string> declared = declared_parameter_names(root);
     for (const auto& [name, value] : options_.parameters)
       if (std::find(declared.begin(), declared.end(), name) == declared.end())
@@ -431,6 +418,18 @@ class Loader {
 };
 
 }  // namespace
+
+LoadedDiagram load_diagram_text(const std::string& text, const std::string& path,
+                                const LoadOptions& options) {
+  Loader loader(options);
+  try {
+    const Json root = parse_json_text(text, path);
+    return loader.load(path, &root);
+  } catch (DiagramError& e) {
+    e.locate_if_unlocated(SourceLocation{path, ""});
+    throw;
+  }
+}
 
 LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options) {
   Loader loader(options);

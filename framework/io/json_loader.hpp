@@ -16,4 +16,10 @@ namespace flotilla {
 
 LoadedDiagram load_diagram(const std::string& path, const LoadOptions& options = {});
 
+// Loads a diagram from its JSON text as if it were the file `path` (which need not exist):
+// errors are located at `path`, and subsystems, includes and plugins are found relative
+// to its folder (the Python API's load_dict).
+LoadedDiagram load_diagram_text(const std::string& text, const std::string& path,
+                                const LoadOptions& options = {});
+
 }  // namespace flotilla

@@ -88,8 +88,13 @@ RunResult run_to_directory(const LoadedDiagram& diagram, const SolverSettings& s
     // DIR/events.csv(.partial) only for a diagram with zero crossings: the others' folders
     // hold what they always did.
     std::optional<CsvEventSink> events;
+    std::optional<TeeEventSink> both_events;  // the file's and the caller's (options.events)
     RunOptions with_log = options;
-    if (with_events) with_log.events = &events.emplace((dir / "events.csv.partial").string());
+    if (with_events) {
+      with_log.events = &events.emplace((dir / "events.csv.partial").string());
+      if (options.events != nullptr)
+        with_log.events = &both_events.emplace(*events, *options.events);
+    }
     if (diagram.metrics.empty()) {
       result = simulator.run(columns, csv, with_log);
     } else {

@@ -282,6 +282,11 @@ SweepSpec load_sweep(const std::string& path) {
   return SweepParser(path).parse(root);
 }
 
+SweepSpec load_sweep_text(const std::string& text, const std::string& path) {
+  const Json root = parse_json_text(text, path);
+  return SweepParser(path).parse(root);
+}
+
 std::string SweepCase::group_key() const {
   std::string key;
   for (const auto& [name, choice] : variants) key += (key.empty() ? "" : " ") + name + "=" + choice;

@@ -54,6 +54,9 @@ struct SweepSpec {
 // Reads and checks a sweep file; throws DiagramError naming the file, the JSON path and
 // what was expected. The diagram itself is checked when the first case loads it.
 SweepSpec load_sweep(const std::string& path);
+// The same from the sweep's JSON text, as if it were the file `path` (which need not
+// exist; the diagram is found relative to its folder).
+SweepSpec load_sweep_text(const std::string& text, const std::string& path);
 
 struct SweepCase {
   int index = 0;
