@@ -20,6 +20,7 @@ endif()
 
 option(FLOTILLA_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLOTILLA_WERROR "Treat warnings as errors" OFF)
+option(FLOTILLA_BUILD_PYTHON "Build the Python module flotilla (python/, docs/python.md)" ON)
 option(FLOTILLA_BUILD_FUZZER "Build the libFuzzer target flotilla_fuzz_loader (Clang only)" OFF)
 
 # The fuzzer (tests/fuzz/): every target is instrumented for coverage and ASan/UBSan, and
@@ -149,6 +150,11 @@ add_subdirectory(tests/plugins)
 
 # The hand-fused baseline of the five-vessel formation and the benchmark program (bench/).
 add_subdirectory(bench)
+
+# The Python module (python/): pybind11 over the same libraries.
+if(FLOTILLA_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 
 include(cmake/install.cmake)
 

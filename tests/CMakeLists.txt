@@ -57,7 +57,8 @@ if(FLOTILLA_CLANG_FORMAT)
        ${PROJECT_SOURCE_DIR}/generators/*.cpp ${PROJECT_SOURCE_DIR}/generators/*.hpp
        ${PROJECT_SOURCE_DIR}/bench/*.cpp ${PROJECT_SOURCE_DIR}/bench/*.hpp
        ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
-       ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/examples/*.hpp)
+       ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/examples/*.hpp
+       ${PROJECT_SOURCE_DIR}/python/*.cpp ${PROJECT_SOURCE_DIR}/python/*.hpp)
   add_test(NAME style.clang_format
            COMMAND ${FLOTILLA_CLANG_FORMAT} --dry-run --Werror ${FLOTILLA_FORMATTED_SOURCES})
 endif()
@@ -81,3 +82,29 @@ add_test(NAME install.custom_block_example
                  ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} "${CMAKE_CXX_FLAGS}"
                  "${CMAKE_EXE_LINKER_FLAGS}")
 set_tests_properties(install.custom_block_example PROPERTIES TIMEOUT 900)
+
+# The Python API (python/, docs/python.md): pytest, one ctest test per file, against the
+# module in build/python and the command line of this build. Under AddressSanitizer the
+# interpreter (not instrumented) preloads the sanitizers' runtimes; Python's own
+# allocations at exit are no leaks of ours.
+if(FLOTILLA_BUILD_PYTHON)
+  set(flotilla_python_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python"
+      "FLOTILLA_EXECUTABLE=$<TARGET_FILE:flotilla>" "MPLBACKEND=Agg" "PYTHONDONTWRITEBYTECODE=1")
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                    OUTPUT_VARIABLE flotilla_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libubsan.so
+                    OUTPUT_VARIABLE flotilla_libubsan OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND flotilla_python_env "LD_PRELOAD=${flotilla_libasan}:${flotilla_libubsan}"
+         "ASAN_OPTIONS=detect_leaks=0")
+  endif()
+  file(GLOB flotilla_python_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py)
+  foreach(test_file ${flotilla_python_tests})
+    get_filename_component(test_name ${test_file} NAME_WE)
+    add_test(NAME python.${test_name}
+             COMMAND ${FLOTILLA_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${test_file}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(python.${test_name} PROPERTIES ENVIRONMENT "${flotilla_python_env}"
+                         TIMEOUT 900)
+  endforeach()
+endif()

@@ -3,7 +3,8 @@
 # installs the build into a temporary prefix, configures and builds examples/custom_block
 # against it in a folder of its own (find_package(Flotilla 0.2)), runs the block's unit
 # test (Flotilla::testing's BlockHarness), runs its diagram with the installed flotilla
-# (the plugin found through FLOTILLA_PLUGIN_PATH) and compares the run with the closed form.
+# (the plugin found through FLOTILLA_PLUGIN_PATH) and compares the run with the closed form;
+# runs it again with the installed Python module and compares it with the command line's.
 #
 # Usage: custom_block_example.sh BUILD_DIR SOURCE_DIR [CXX_FLAGS] [LINKER_FLAGS]
 # (CTest passes the build's flags, so that a sanitized build tests a sanitized example.)
@@ -45,6 +46,25 @@ grep -q "from plugin $work/build/libship_blocks.so" "$work/blocks.txt"
 FLOTILLA_PLUGIN_PATH="$work/build" "$work/prefix/bin/flotilla" run \
   "$source_dir/examples/custom_block/diagrams/heading_autopilot.json" --out "$work/out"
 /usr/bin/python3 "$source_dir/examples/custom_block/check_closed_form.py" "$work/out/signals.csv"
+
+step "the installed Python module: the same diagram, the same numbers"
+python_env=(PYTHONPATH="$work/prefix/lib/python3/dist-packages" FLOTILLA_PLUGIN_PATH="$work/build")
+if [[ "$cxx_flags" == *-fsanitize=*address* ]]; then  # the interpreter is not instrumented
+  python_env+=(LD_PRELOAD="$(c++ -print-file-name=libasan.so):$(c++ -print-file-name=libubsan.so)"
+               ASAN_OPTIONS=detect_leaks=0)
+fi
+env "${python_env[@]}" /usr/bin/python3 - "$work/prefix" "$source_dir" "$work/out/signals.csv" <<'PYTHON'
+import csv, sys
+import flotilla
+prefix, source, cli_csv = sys.argv[1:]
+assert flotilla.__file__.startswith(prefix), flotilla.__file__
+r = flotilla.load(f"{source}/examples/custom_block/diagrams/heading_autopilot.json").run()
+rows = list(csv.reader(open(cli_csv)))
+assert r.columns == rows[0], (r.columns, rows[0])
+assert [[float(x) for x in row] for row in rows[1:]] == r.data.tolist()
+assert flotilla.blocks()["NomotoShip"]["plugin"].endswith("libship_blocks.so")
+print(f"custom_block_example: {flotilla.__file__}: {len(r.time)} rows equal to the CLI's")
+PYTHON
 
 step "without the plugin's folder, the diagram is refused with exit code 2"
 set +e
