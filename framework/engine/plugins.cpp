@@ -11,6 +11,7 @@
 #include "framework/engine/plugin.hpp"
 #include "framework/engine/registry.hpp"
 #include "framework/engine/search_path.hpp"
+#include "framework/engine/user_files.hpp"
 #include "framework/engine/version.hpp"
 
 namespace flotilla {
@@ -38,13 +39,8 @@ std::string named(const std::string& path) {
 }
 
 void check_plugin_file(const std::string& path) {
-  std::error_code ec;
-  const fs::file_status status = fs::status(path, ec);
-  if (!fs::exists(status)) throw DiagramError(named(path) + " does not exist");
-  if (fs::is_directory(status))
-    throw DiagramError(named(path) + " is a directory, not a shared library");
-  if (!fs::is_regular_file(status))
-    throw DiagramError(named(path) + " is not a regular file (a shared library is)");
+  if (const std::string problem = regular_file_problem(path); !problem.empty())
+    throw DiagramError(named(path) + " " + problem + " (expected a shared library)");
 }
 
 // The symbol's address, or nullptr.

@@ -1,5 +1,7 @@
 #include "framework/engine/registry.hpp"
 
+#include <set>
+
 #include "framework/engine/error.hpp"
 #include "framework/engine/format.hpp"
 
@@ -52,26 +54,26 @@ bool Registry::add(BlockType type) {
   return true;
 }
 
-void Registry::add_plugin_types(std::vector<BlockType> types, const std::string& origin) {
-  std::map<std::string, std::size_t> seen;
-  for (std::size_t i = 0; i < types.size(); ++i) {
-    const std::string& name = types[i].name;
-    const std::string where = "plugin '" + origin + "'";
+void Registry::add_plugin_types(std::vector<BlockType> types, const std::string& plugin_file) {
+  const std::string where = "plugin '" + plugin_file + "'";
+  std::set<std::string> seen;
+  for (const BlockType& type : types) {
+    const std::string& name = type.name;
     if (name.empty()) throw DiagramError(where + " registers a block type with an empty name");
-    if (!types[i].make)
+    if (!type.make)
       throw DiagramError(where + " registers block type '" + shown(name) + "' without a factory");
-    if (!seen.emplace(name, i).second)
+    if (!seen.insert(name).second)
       throw DiagramError(where + " registers block type '" + shown(name) + "' twice");
     if (find(name) != nullptr)
       throw DiagramError(where + " registers block type '" + shown(name) + "', which " +
-                         (this->origin(name).empty()
+                         (origin(name).empty()
                               ? std::string("is built in")
-                              : "plugin '" + this->origin(name) + "' registered already") +
+                              : "plugin '" + origin(name) + "' registered already") +
                          ": a type name is unique (rename the plugin's type)");
   }
   for (auto& type : types) {
     const std::string name = type.name;
-    origins_.emplace(name, origin);
+    origins_.emplace(name, plugin_file);
     types_.emplace(name, std::move(type));
   }
 }

@@ -60,10 +60,10 @@ class Registry {
   // registered twice. While a plugin is being opened (capture_registrations), a plugin's
   // own static registrations are collected for the plugin loader instead.
   bool add(BlockType type);
-  // Adds the types of the plugin at `origin`, all of them or, when one's name is already
-  // a type (built in or another plugin's) or appears twice, none: throws DiagramError
-  // naming the type and where the existing one comes from.
-  void add_plugin_types(std::vector<BlockType> types, const std::string& origin);
+  // Adds the types of the plugin at `plugin_file`, all of them or, when one's name is
+  // already a type (built in or another plugin's) or appears twice, none: throws
+  // DiagramError naming the type and where the existing one comes from.
+  void add_plugin_types(std::vector<BlockType> types, const std::string& plugin_file);
   // Sends add()'s registrations to `sink` until called again with nullptr.
   void capture_registrations(std::vector<BlockType>* sink) { capture_ = sink; }
   const BlockType* find(const std::string& name) const;

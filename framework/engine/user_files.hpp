@@ -21,6 +21,10 @@ namespace flotilla {
 // The largest file read from a user's path: 64 MiB, far above any diagram or log read back.
 inline constexpr std::uintmax_t kMaxInputFileBytes = 64ull * 1024 * 1024;
 
+// What the path is when it is not a regular file ("is a directory", "is a character
+// device", "does not exist", "is a symlink loop", ...); "" for a regular file.
+std::string regular_file_problem(const std::string& path);
+
 // The whole content of the regular file at `path`. Throws DiagramError located at the file
 // saying what the path is instead ("is a directory", "is a FIFO", "is a character device",
 // "is a symlink loop", "does not exist", "is N bytes, more than the limit of ..."), or that

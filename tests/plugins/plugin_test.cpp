@@ -198,8 +198,9 @@ TEST_F(Plugins, WhatIsNoPluginIsRefusedSayingWhat) {
   write_file(dir_.path() / "empty.so", "");
   EXPECT_TRUE(
       refused((dir_.path() / "empty.so").string(), {"cannot be opened as a shared library"}));
-  EXPECT_TRUE(refused(dir_.path().string(), {"is a directory, not a shared library"}));
-  EXPECT_TRUE(refused("/dev/null", {"'/dev/null' is not a regular file"}));
+  EXPECT_TRUE(refused(dir_.path().string(), {"is a directory (expected a shared library)"}));
+  EXPECT_TRUE(
+      refused("/dev/null", {"'/dev/null' is a character device (expected a shared library)"}));
   EXPECT_TRUE(refused((dir_.path() / "missing.so").string(),
                       {"missing.so' not found: looked at that path"}));
   EXPECT_TRUE(refused("", {"an empty plugin file name"}));
