@@ -33,6 +33,10 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
                 const flotilla::RunLimits& limits, const std::string& out_dir) {
   flotilla::check_output_folder(out_dir, "--out");
   flotilla::LoadedDiagram diagram = flotilla::load_diagram(d.diagram, d.load_options());
+  if (!diagram.conditions.empty()) {
+    std::cout << flotilla::conditions_summary(diagram.conditions) << std::flush;
+    std::cerr << flotilla::failing_conditions_warning(diagram.conditions);
+  }
   flotilla::SolverSettings settings = diagram.solver;
   s.apply(settings);
   const std::atomic<bool>* interrupted = flotilla::cli::catch_interrupts();
@@ -281,7 +285,8 @@ int flotilla_main(int argc, char** argv) {
       // Through C's stderr: std::cerr would flush std::cout first (it is tied), and a failed
       // flush there would lose its reason before check_standard_output() reports it.
       const std::string warning =
-          flotilla::unused_outputs_warning(flotilla::unused_outputs(diagram));
+          flotilla::unused_outputs_warning(flotilla::unused_outputs(diagram)) +
+          flotilla::failing_conditions_warning(diagram.conditions);
       std::fputs(warning.c_str(), stderr);
       return 0;
     }

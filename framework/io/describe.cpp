@@ -34,6 +34,7 @@ std::string describe(const LoadedDiagram& d) {
       out << ")\n";
     }
   }
+  if (!d.conditions.empty()) out << "\n" << conditions_table(d.conditions);
   out << "\nblocks:\n";
   for (const auto& sb : sys.blocks()) {
     const Block& b = *sb.block;

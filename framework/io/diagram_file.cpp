@@ -8,7 +8,7 @@ namespace flotilla {
 void check_diagram_keys(const Json& root, const std::string& file) {
   check_object(root, SourceLocation{file, ""}, "a diagram object with \"blocks\"",
                {"$schema", "name", "description", "parameters", "blocks", "connections", "variants",
-                "log", "solver", "metrics", "figures", "plugins", "comment"});
+                "log", "solver", "metrics", "figures", "plugins", "conditions", "comment"});
 }
 
 Json read_diagram_file(const std::string& file, const SourceLocation* included_at) {

@@ -2,6 +2,7 @@
 
 #include "framework/engine/format.hpp"
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -211,8 +212,12 @@ class Parser {
     };
     if (name == "atan2") return two("atan2"), std::atan2(args[0], args[1]);
     if (name == "pow") return two("pow"), std::pow(args[0], args[1]);
-    if (name == "min") return two("min"), std::min(args[0], args[1]);
-    if (name == "max") return two("max"), std::max(args[0], args[1]);
+    if (name == "min" || name == "max") {  // of two or more arguments
+      if (args.size() < 2)
+        fail(name + " takes 2 or more arguments, got " + std::to_string(args.size()));
+      return name == "min" ? *std::min_element(args.begin(), args.end())
+                           : *std::max_element(args.begin(), args.end());
+    }
     fail("unknown function '" + name + "'");
   }
 

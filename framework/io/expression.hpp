@@ -3,7 +3,8 @@
 // e.g. "=-k/m", "=2*pi/5", "=cos(2*pi/5)", "=x0[1]", or "=P1" (a whole vector or
 // matrix parameter). Arithmetic is on numbers: + - * / ^ (right-associative),
 // unary minus, parentheses, the constants pi and e, and the functions sin cos tan
-// asin acos atan atan2 sinh cosh tanh exp log log10 sqrt abs floor ceil pow min max.
+// asin acos atan atan2 sinh cosh tanh exp log log10 sqrt abs floor ceil pow, and min max
+// of two or more arguments.
 // Names are parameters, resolved through a callback; "model.M" reads the field M of an
 // object parameter (an included file), e.g. "=model.M" or "=model.M[0][0]".
 #include <functional>

@@ -71,6 +71,7 @@ class Loader {
     out.system = std::move(builder_).build();
     out.variants = variants_.chosen();
     out.plugins = plugins_;
+    out.conditions = std::move(conditions_);
     check_against_log(out);
     return out;
   }
@@ -110,6 +111,8 @@ class Loader {
           fragments, "connections", file,
           [&](const Json& spec, const std::string& pointer) { connect(here, spec, pointer); });
       if (top != nullptr && root.contains("log")) read_log(root["log"], file, locals, *top);
+      if (root.contains("conditions"))
+        evaluate_conditions(root["conditions"], file, prefix, scope, conditions_);
       for (const auto& [name, local] : locals) {
         if (exports != nullptr && local.kind == Kind::kInport) exports->inports.push_back(name);
         if (exports != nullptr && local.kind == Kind::kOutport) exports->outports.push_back(name);
@@ -411,9 +414,10 @@ class Loader {
 
   const LoadOptions& options_;
   DiagramBuilder builder_;
-  std::vector<std::string> stack_;    // the canonical paths of the files being loaded
-  std::vector<std::string> plugins_;  // the plugins its files load, canonical, in order
-  std::int64_t blocks_ = 0;           // the blocks declared so far (count_block)
+  std::vector<std::string> stack_;           // the canonical paths of the files being loaded
+  std::vector<std::string> plugins_;         // the plugins its files load, canonical, in order
+  std::vector<ConditionResult> conditions_;  // every file's, as they load
+  std::int64_t blocks_ = 0;                  // the blocks declared so far (count_block)
   VariantSelector variants_;
 };
 

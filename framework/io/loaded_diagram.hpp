@@ -11,6 +11,7 @@
 #include "framework/engine/params.hpp"
 #include "framework/engine/solver_settings.hpp"
 #include "framework/engine/system.hpp"
+#include "framework/io/conditions.hpp"
 #include "framework/io/metric_spec.hpp"
 
 namespace flotilla {
@@ -53,6 +54,7 @@ struct LoadedDiagram {
   std::vector<MetricSpec> metrics;                       // what a run reports (metrics.json)
   Json figures = Json::object();                         // figures of comparisons, by variant
   std::vector<std::string> plugins;                      // the plugin files its files load
+  std::vector<ConditionResult> conditions;  // every file's, per instance, in load order
 };
 
 }  // namespace flotilla

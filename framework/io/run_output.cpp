@@ -83,6 +83,7 @@ Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const Run
     plugins.push_back(
         {{"file", p.path}, {"built_against", p.flotilla_version}, {"types", p.types}});
   report["plugins"] = std::move(plugins);
+  if (!diagram.conditions.empty()) report["conditions"] = conditions_json(diagram.conditions);
   report["size"] = {{"blocks", diagram.system.blocks().size()},
                     {"continuous_states", diagram.system.state_size()},
                     {"discrete_states", diagram.system.discrete_state_size()},

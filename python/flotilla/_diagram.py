@@ -77,6 +77,8 @@ class Diagram:
         solver: the solver settings the diagram gives (as run.json records them).
         log: log name -> the signal it logs.
         metrics: the names of the diagram's metrics.
+        conditions: name -> {"value", "must_be", "holds", "strict", "source", ...}: the
+            files' conditions, per instance (docs/diagram-format.md, Conditions).
     """
 
     def __init__(self, handle, source, variants, params, max_blocks):
@@ -100,6 +102,7 @@ class Diagram:
         self.metrics = [m["name"] for m in info["metrics"]]
         self._metric_labels = {m["name"]: m["labels"] for m in info["metrics"]}
         self.plugins = info["plugins"]
+        self.conditions = info["conditions"]
 
     def run(self, t_final=None, solver=None, rtol=None, atol=None, output_interval=None,
             out=None, *, linear_solver=None, max_step=None, rk4_step=None):

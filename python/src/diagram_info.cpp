@@ -68,7 +68,8 @@ Json diagram_info(const LoadedDiagram& diagram) {
           {"size", report["size"]},
           {"log", log},
           {"metrics", metrics},
-          {"plugins", diagram.plugins}};
+          {"plugins", diagram.plugins},
+          {"conditions", conditions_json(diagram.conditions)}};
 }
 
 Json block_catalog() {

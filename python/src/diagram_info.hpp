@@ -8,7 +8,7 @@ namespace flotilla::python {
 
 // name, description, file, blocks (each: name, type, origin, inputs with their sources,
 // outputs, states, sample time), parameters, variants, solver (as run.json has it), log,
-// metrics, plugins.
+// metrics, plugins, conditions (as run.json records them).
 Json diagram_info(const LoadedDiagram& diagram);
 
 // Every registered block type: name, category, summary, plugin (its file, or null),

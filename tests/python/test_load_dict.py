@@ -67,5 +67,10 @@ def test_inspection_matches_the_command_lines_check(repo, cli):
     assert d.size["continuous_states"] == sum(b["continuous_states"] for b in d.blocks)
     assert d.solver["method"] == "bdf"
     assert "wdot_L2" in d.metrics
+    # The vessels' conditions of Theorems 1 and 2, as `flotilla check` prints them.
+    assert d.conditions["vessel3/kappa_i12"]["holds"] is False
+    assert d.conditions["vessel3/kappa_i12"]["value"] == 13.8 - 1.0 - 676.0 / 2.0
+    assert d.conditions["vessel3/kappa_i11"]["holds"] is True
+    assert "vessel3/kappa_i12" in checked and "FAILS" in checked
     some = d.blocks[0]
     assert {"name", "type", "origin", "inputs", "outputs", "sample_time"} <= set(some)
