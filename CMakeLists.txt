@@ -84,7 +84,26 @@ add_library(flotilla_io STATIC ${FLOTILLA_IO_SOURCES})
 target_link_libraries(flotilla_io PUBLIC flotilla_engine PRIVATE flotilla_warnings)
 #  studies: a run into a directory with its metrics, comparisons, figures and sweeps.
 file(GLOB FLOTILLA_STUDIES_SOURCES CONFIGURE_DEPENDS framework/studies/*.cpp)
-add_library(flotilla_studies STATIC ${FLOTILLA_STUDIES_SOURCES})
+# The report's scripts and styles (framework/studies/report_assets.hpp), embedded from
+# report/: uPlot from report/node_modules, installed by scripts/setup.sh (npm ci).
+set(FLOTILLA_UPLOT_DIR ${PROJECT_SOURCE_DIR}/report/node_modules/uplot/dist)
+if(NOT EXISTS ${FLOTILLA_UPLOT_DIR}/uPlot.iife.min.js)
+  message(FATAL_ERROR "uPlot is missing from report/node_modules (the report's plotting "
+                      "library): run `bash scripts/setup.sh`, or `npm ci` in report/")
+endif()
+set(FLOTILLA_REPORT_ASSET_FILES ${FLOTILLA_UPLOT_DIR}/uPlot.iife.min.js
+    ${FLOTILLA_UPLOT_DIR}/uPlot.min.css ${PROJECT_SOURCE_DIR}/report/src/report.js
+    ${PROJECT_SOURCE_DIR}/report/src/report.css)
+set(FLOTILLA_REPORT_ASSETS_CPP ${PROJECT_BINARY_DIR}/generated/report_assets.cpp)
+add_custom_command(
+  OUTPUT ${FLOTILLA_REPORT_ASSETS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${FLOTILLA_REPORT_ASSETS_CPP}
+          -DNAMES=uplot_script|uplot_style|page_script|page_style
+          "-DFILES=$<JOIN:${FLOTILLA_REPORT_ASSET_FILES},|>"
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${FLOTILLA_REPORT_ASSET_FILES} ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  COMMENT "Embedding the report's scripts and styles" VERBATIM)
+add_library(flotilla_studies STATIC ${FLOTILLA_STUDIES_SOURCES} ${FLOTILLA_REPORT_ASSETS_CPP})
 target_link_libraries(flotilla_studies PUBLIC flotilla_io PRIVATE SUNDIALS::kinsol_shared
                       flotilla_warnings)
 # All three, for the command line, the tests and the benchmark.

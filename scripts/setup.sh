@@ -10,7 +10,11 @@ packages=(
   gnuplot-nox python3-jsonschema
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pandas
   time
+  graphviz nodejs chromium
 )
+# npm: Debian's package, unless the machine's Node.js brings its own (NodeSource's does, and
+# conflicts with Debian's npm).
+if ! command -v npm >/dev/null 2>&1; then packages+=(npm); fi
 
 missing=()
 for p in "${packages[@]}"; do
@@ -20,13 +24,24 @@ for p in "${packages[@]}"; do
 done
 
 if ((${#missing[@]} == 0)); then
-  echo "setup: all dependencies present"
-  exit 0
+  echo "setup: all Debian packages present"
+else
+  echo "setup: installing ${missing[*]}"
+  sudo_cmd=()
+  if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-echo "setup: installing ${missing[*]}"
-sudo_cmd=()
-if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+# The report's JavaScript (report/package.json: uPlot, inlined into every report.html, and
+# puppeteer-core for its tests in headless Chromium), exactly as report/package-lock.json
+# pins it. Again only when the lock file changed since the last install.
+cd "$(dirname "$0")/../report"
+if ! cmp -s package-lock.json node_modules/.flotilla-installed-lock 2>/dev/null; then
+  echo "setup: npm ci in report/"
+  npm ci --no-audit --no-fund --loglevel=error
+  cp package-lock.json node_modules/.flotilla-installed-lock
+else
+  echo "setup: report/node_modules matches report/package-lock.json"
+fi

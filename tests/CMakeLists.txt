@@ -46,6 +46,20 @@ add_test(NAME schema.validates_every_diagram
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:flotilla>)
 set_tests_properties(schema.validates_every_diagram PROPERTIES TIMEOUT 120)
 
+# The report in a real browser (tests/report/browser_test.mjs): Debian's Chromium, driven by
+# puppeteer-core from report/node_modules (both from scripts/setup.sh), opens the reports
+# of a run, a compare, a sweep and the formation from file URLs.
+find_program(FLOTILLA_NODE node)
+if(NOT FLOTILLA_NODE)
+  message(WARNING "node not found: the test report.in_headless_chromium will fail "
+                  "(scripts/setup.sh installs nodejs)")
+endif()
+add_test(NAME report.in_headless_chromium
+         COMMAND ${FLOTILLA_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/report/browser_test.mjs
+                 $<TARGET_FILE:flotilla>
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(report.in_headless_chromium PROPERTIES TIMEOUT 300)
+
 # Style: every C++ file as clang-format (the repository's .clang-format) leaves it.
 find_program(FLOTILLA_CLANG_FORMAT clang-format)
 if(FLOTILLA_CLANG_FORMAT)

@@ -14,6 +14,7 @@
 #include "apps/flotilla/linearize_command.hpp"
 #include "apps/flotilla/options.hpp"
 #include "apps/flotilla/progress.hpp"
+#include "apps/flotilla/report_command.hpp"
 #include "apps/flotilla/sweep_command.hpp"
 #include "apps/flotilla/trim_command.hpp"
 #include "blocks/builtin_blocks.hpp"
@@ -34,7 +35,7 @@ namespace {
 
 int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
                 const flotilla::RunLimits& limits, const std::string& out_dir,
-                const std::string& save_state) {
+                const std::string& save_state, bool report) {
   flotilla::check_output_folder(out_dir, "--out");
   if (!save_state.empty()) flotilla::check_output_file(save_state, "--save-state");
   flotilla::LoadedDiagram diagram = flotilla::load_diagram(d.diagram, d.load_options());
@@ -79,11 +80,13 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
               << "\n";
     return 2;
   }
+  if (report) flotilla::cli::write_report_after(out_dir);
   return 0;
 }
 
 int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
-                    const flotilla::RunLimits& limits, const std::string& out_dir, bool figures) {
+                    const flotilla::RunLimits& limits, const std::string& out_dir, bool figures,
+                    bool report) {
   flotilla::check_output_folder(out_dir, "--out");
   flotilla::ComparisonRequest request;
   request.limits = limits;
@@ -149,6 +152,7 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
                   << "\n";
     return 2;
   }
+  if (report) flotilla::cli::write_report_after(out_dir);
   return 0;
 }
 
@@ -234,6 +238,9 @@ int flotilla_main(int argc, char** argv) {
                   "write the final state (continuous, discrete, modes) to FILE (JSON), for "
                   "flotilla linearize --state")
       ->type_name("FILE");
+  bool run_report = false;
+  run->add_flag("--report", run_report,
+                "write DIR/report.html after the run (flotilla report, docs/report.md)");
 
   flotilla::cli::DiagramOptions compare_diagram;
   flotilla::cli::SolverOptions compare_solver;
@@ -249,6 +256,9 @@ int flotilla_main(int argc, char** argv) {
   compare_limits.add_to(*compare);
   compare->add_option("--out", compare_dir, "output directory")->capture_default_str();
   compare->add_flag("--no-figures", no_figures, "skip the figures (gnuplot)");
+  bool compare_report = false;
+  compare->add_flag("--report", compare_report,
+                    "write DIR/report.html after the runs (flotilla report, docs/report.md)");
 
   flotilla::cli::DiagramOptions check_diagram;
   auto* check = app.add_subcommand(
@@ -292,6 +302,13 @@ int flotilla_main(int argc, char** argv) {
       "DIR/trim.json (docs/trim.md)");
   trim_options.add_to(*trim);
 
+  flotilla::cli::ReportCommandOptions report_options;
+  auto* report = app.add_subcommand(
+      "report",
+      "write DIR/report.html for a folder of run, compare or sweep: the diagram drawn, every "
+      "signal plotted, the run's settings; one file that opens offline (docs/report.md)");
+  report_options.add_to(*report);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -307,10 +324,12 @@ int flotilla_main(int argc, char** argv) {
         throw flotilla::DiagramError(std::string("--plugin: ") + e.what());
       }
     }
-    if (*run) return run_command(run_diagram, run_solver, run_limits.limits, out_dir, save_state);
+    if (*run)
+      return run_command(run_diagram, run_solver, run_limits.limits, out_dir, save_state,
+                         run_report);
     if (*compare)
       return compare_command(compare_diagram, compare_solver, compare_limits.limits, compare_dir,
-                             !no_figures);
+                             !no_figures, compare_report);
     if (*check) {
       const auto diagram =
           flotilla::load_diagram(check_diagram.diagram, check_diagram.load_options());
@@ -326,6 +345,7 @@ int flotilla_main(int argc, char** argv) {
     if (*blocks) return blocks_command(only_type);
     if (*linearize) return flotilla::cli::linearize_command(linearize_options);
     if (*trim) return flotilla::cli::trim_command(trim_options);
+    if (*report) return flotilla::cli::report_command(report_options);
     if (*formation) return formation_command(formation_options);
     if (*sweep) return flotilla::cli::sweep_command(sweep_options);
     if (*graph) {

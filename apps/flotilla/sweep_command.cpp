@@ -10,6 +10,7 @@
 
 #include "apps/flotilla/case_distribution.hpp"
 #include "apps/flotilla/interrupts.hpp"
+#include "apps/flotilla/report_command.hpp"
 #include "framework/engine/error.hpp"
 #include "framework/engine/message_text.hpp"
 #include "framework/io/output_lock.hpp"
@@ -28,6 +29,8 @@ void SweepOptions::add_to(CLI::App& app) {
   app.add_option("--seeds", seeds, "number of seeds (overrides the sweep file's)")
       ->check(CLI::Range(1, 1000000));
   app.add_flag("--quiet", quiet, "no line per case on standard error");
+  app.add_flag("--report", report,
+               "write DIR/report.html after the sweep (flotilla report, docs/report.md)");
   app.add_option("--max-blocks", max_blocks,
                  "refuse a diagram that expands to more blocks than this")
       ->capture_default_str()
@@ -135,6 +138,7 @@ int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
     if (failed > 0)
       std::cerr << "flotilla: warning: " << failed
                 << " case(s) failed; their reasons are in cases.csv\n";
+    if (options.report) write_report_after(options.out);
   }
   if (!complete) return 2;
   std::filesystem::remove(partial);

@@ -19,6 +19,7 @@ struct SweepOptions {
   std::optional<double> t_final;  // overrides the sweep file's (and the diagram's) horizon
   std::optional<int> seeds;       // overrides the number of seeds
   bool quiet = false;
+  bool report = false;  // --report: DIR/report.html after the sweep
   LimitOptions limits;  // --max-hits, --max-rows, --max-log-bytes, as for run and compare
   std::int64_t max_blocks = kDefaultMaxBlocks;
 

@@ -82,7 +82,10 @@ std::string to_dot(const LoadedDiagram& d) {
     const auto& sb = sys.blocks()[i];
     const auto slash = sb.name.rfind('/');
     const std::string leaf = slash == std::string::npos ? sb.name : sb.name.substr(slash + 1);
-    out << indent << quoted(sb.name) << " [label=" << quoted(leaf + "\\n" + sb.type)
+    // Two lines, the name over the type: DOT's "\n" between the quoted parts.
+    const std::string name_part = quoted(leaf);
+    out << indent << quoted(sb.name) << " [label="
+        << name_part.substr(0, name_part.size() - 1) + "\\n" + quoted(sb.type).substr(1)
         << (sb.block->is_discrete() ? ", color=blue" : "")
         << (sb.block->continuous_state_size() > 0 ? ", penwidth=2" : "") << "];\n";
   };

@@ -1,0 +1,24 @@
+#pragma once
+// `flotilla report DIR`: DIR/report.html for a folder that run, compare or sweep wrote
+// (docs/report.md); `--report` on those commands writes it after them.
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "framework/studies/report.hpp"
+
+namespace flotilla::cli {
+
+struct ReportCommandOptions {
+  std::string directory;
+  ReportOptions report;
+
+  void add_to(CLI::App& app);
+};
+
+// Writes DIR/report.html and says so; returns the exit code.
+int report_command(const ReportCommandOptions& options);
+
+// After `run --report`, `compare --report` or `sweep --report`: the report of `directory`.
+void write_report_after(const std::string& directory);
+
+}  // namespace flotilla::cli
