@@ -47,11 +47,14 @@ SignalSlice signal_or_subsystem_port(const System& system, const std::string& re
     if (dot == std::string::npos) throw;
     const std::string port = base.substr(0, dot) + "/" + base.substr(dot + 1) + ".y";
     if (system.find_block(base.substr(0, dot)) >= 0) throw;
+    bool port_exists = false;
     try {
-      return system.signal(port + index);
+      system.signal(port);
+      port_exists = true;
     } catch (const DiagramError&) {
     }
-    throw;
+    if (!port_exists) throw;             // no such subsystem port either: the first error
+    return system.signal(port + index);  // the port exists: its error is about the index
   }
 }
 
@@ -66,12 +69,6 @@ bool is_read(const System& system, const InputPoint& point) {
         return true;
     }
   return false;
-}
-
-// The central difference increment of a value: cbrt(eps) scaled by it, at least cbrt(eps).
-double increment(double value) {
-  static const double base = std::cbrt(std::numeric_limits<double>::epsilon());
-  return base * std::max(1.0, std::fabs(value));
 }
 
 // Evaluates the outputs and derivatives at (t, x, u) and gathers y; throws SolverError
@@ -204,6 +201,11 @@ void input_columns(PointEvaluator& evaluate, const std::vector<double>& x0,
 
 }  // namespace
 
+double central_difference_increment(double value) {
+  static const double base = std::cbrt(std::numeric_limits<double>::epsilon());
+  return base * std::max(1.0, std::fabs(value));
+}
+
 LinearizationPorts resolve_linearization_ports(const System& system,
                                                const std::vector<std::string>& inputs,
                                                const std::vector<std::string>& outputs,
@@ -273,9 +275,10 @@ Linearization linearize(Simulator& simulator, const System& system, double t,
   // The inputs' increments scale with the signals they perturb, at the point.
   for (const InputPoint& point : ports.inputs)
     for (int e = 0; e < point.signal.width; ++e)
-      lin.input_increments.push_back(increment(simulator.signals()[point.signal.offset + e]));
+      lin.input_increments.push_back(
+          central_difference_increment(simulator.signals()[point.signal.offset + e]));
   lin.state_increments.resize(static_cast<std::size_t>(n));
-  for (int j = 0; j < n; ++j) lin.state_increments[j] = increment(x0[j]);
+  for (int j = 0; j < n; ++j) lin.state_increments[j] = central_difference_increment(x0[j]);
   const SparsityPattern& a_pattern = *simulator.jacobian_pattern();
   lin.pattern_nonzeros = a_pattern.nonzeros();
   const SparsityPattern pattern =

@@ -56,6 +56,10 @@ LinearizationPorts resolve_linearization_ports(const System& system,
 // The name of continuous state k: its block's name and the index within it, "plant/x[1]".
 std::vector<std::string> state_names(const System& system);
 
+// The central difference increment of a value: cbrt(eps) max(1, |value|) (linearize's
+// columns, trim's Jacobian).
+double central_difference_increment(double value);
+
 struct Linearization {
   double time = 0.0;
   std::vector<double> state;  // the operating point x

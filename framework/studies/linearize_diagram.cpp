@@ -4,6 +4,7 @@
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/format.hpp"
+#include "framework/engine/solver_settings.hpp"
 #include "framework/studies/saved_state.hpp"
 
 namespace flotilla {
@@ -17,6 +18,16 @@ class NoRows final : public SignalSink {
   void row(double /*time*/, std::span<const double> /*values*/) override {}
 };
 
+// The linearization and the spectrum of A at (t, x), the simulator's other state set.
+LinearizationPoint point_at(Simulator& simulator, const System& system, double t,
+                            const std::vector<double>& x, const LinearizationPorts& ports,
+                            const LinearizeRequest& request) {
+  LinearizationPoint point;
+  point.linearization = linearize(simulator, system, t, x, ports);
+  point.spectrum = spectrum(point.linearization.a, request.max_spectrum_block);
+  return point;
+}
+
 LinearizationPoint linearize_at(const LoadedDiagram& diagram, SolverSettings settings, double t,
                                 const LinearizationPorts& ports, const LinearizeRequest& request) {
   const System& system = diagram.system;
@@ -27,7 +38,14 @@ LinearizationPoint linearize_at(const LoadedDiagram& diagram, SolverSettings set
   const bool at_start = t == settings.start_time;
   if (!at_start) {
     settings.final_time = t;
-    check_run_limits(system, settings, 0, request.limits);
+    // The run to the point computes its output grid (though it keeps no row): the limits
+    // apply, and name the time asked for.
+    try {
+      check_run_limits(system, settings, 0, request.limits);
+    } catch (const SolverSettingError& e) {
+      throw DiagramError(request.named("at", format_number(t)) +
+                         ": the run from the start to this time is refused: " + e.message());
+    }
   }
   Simulator simulator(system, settings);
   if (at_start) {
@@ -43,10 +61,7 @@ LinearizationPoint linearize_at(const LoadedDiagram& diagram, SolverSettings set
       throw DiagramError("the run to the operating point t = " + format_number(t) +
                          " ended at t = " + format_number(run.end_time) + ": " + run.message);
   }
-  LinearizationPoint point;
-  point.linearization = linearize(simulator, system, t, simulator.state(), ports);
-  point.spectrum = spectrum(point.linearization.a, request.max_spectrum_block);
-  return point;
+  return point_at(simulator, system, t, simulator.state(), ports, request);
 }
 
 // The operating point of a state saved by `flotilla run --save-state`.
@@ -57,10 +72,7 @@ LinearizationPoint linearize_saved(const LoadedDiagram& diagram, const SolverSet
   Simulator simulator(diagram.system, settings);
   simulator.initialize_at_start();
   simulator.set_operating_point(saved.time, saved.continuous, saved.discrete, saved.modes);
-  LinearizationPoint point;
-  point.linearization = linearize(simulator, diagram.system, saved.time, saved.continuous, ports);
-  point.spectrum = spectrum(point.linearization.a, request.max_spectrum_block);
-  return point;
+  return point_at(simulator, diagram.system, saved.time, saved.continuous, ports, request);
 }
 
 LinearizationReport linearize_points(const LoadedDiagram& diagram, const SolverSettings& settings,

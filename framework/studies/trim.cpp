@@ -187,15 +187,14 @@ class TrimProblem {
     return 0;
   }
 
-  // Central differences, h_j = cbrt(eps) max(1, |z_j|).
+  // Central differences, h_j = cbrt(eps) max(1, |z_j|) (as linearize's).
   int jacobian(const double* z, Eigen::MatrixXd& j) {
-    static const double base = std::cbrt(std::numeric_limits<double>::epsilon());
     const int size = spec_.unknowns();
     std::vector<double> at(z, z + size);
     std::vector<double> plus(static_cast<std::size_t>(size));
     std::vector<double> minus(static_cast<std::size_t>(size));
     for (int c = 0; c < size; ++c) {
-      const double h = base * std::max(1.0, std::fabs(z[c]));
+      const double h = central_difference_increment(z[c]);
       at[c] = z[c] + h;
       if (residual(at.data(), plus.data()) != 0) return 1;
       at[c] = z[c] - h;

@@ -113,6 +113,15 @@ TEST(LinearizeCli, BadRequestsExitWithTwoAndWriteNothing) {
       {"--at 1e400", "--at"},
       {"--at abc", "--at"},
       {"--max-spectrum-block 0", "--max-spectrum-block"},
+      // A subsystem's port that exists, indexed past its width: the index is the problem.
+      {"--outputs plant.position[5]",
+       "--outputs plant.position[5]: signal 'plant/position.y[5]': index out of range for a "
+       "port of width 1"},
+      {"--outputs plant.nothing[0]", "--outputs plant.nothing[0]: signal 'plant.nothing[0]'"},
+      // A time too far for the run to it: named as the --at value, with the limit's option.
+      {"--at 1e308",
+       "--at 1e+308: the run from the start to this time is refused: 1e+308 gives inf output "
+       "rows over [0, 1e+308]; at most 10000000 (--max-rows)"},
   };
   for (const auto& c : cases) {
     const auto r = test::run_flotilla("linearize " + diagram + " " + c.arguments + " --out " + out);
