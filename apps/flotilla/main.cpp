@@ -75,13 +75,11 @@ int run_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::Sol
   if (completed && !save_state.empty())
     std::cout << "flotilla: wrote " << save_state << " (the state at t = " << result.end_time
               << ")\n";
-  if (!completed) {
+  if (!completed)
     std::cerr << "flotilla: error: " << flotilla::bounded_message(d.diagram + ": " + result.message)
               << "\n";
-    return 2;
-  }
-  if (report) flotilla::cli::write_report_after(out_dir);
-  return 0;
+  const int code = completed ? 0 : 2;
+  return report ? flotilla::cli::write_report_after(out_dir, code) : code;
 }
 
 int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli::SolverOptions& s,
@@ -150,10 +148,9 @@ int compare_command(const flotilla::cli::DiagramOptions& d, const flotilla::cli:
                   << flotilla::bounded_message(d.diagram + ": " + request.variant + " = " + choice +
                                                ": " + run.message)
                   << "\n";
-    return 2;
   }
-  if (report) flotilla::cli::write_report_after(out_dir);
-  return 0;
+  const int code = result.all_completed ? 0 : 2;
+  return report ? flotilla::cli::write_report_after(out_dir, code) : code;
 }
 
 int formation_command(const flotilla::cli::FormationOptions& options) {

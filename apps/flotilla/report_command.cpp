@@ -3,6 +3,9 @@
 #include <iostream>
 #include <limits>
 
+#include "framework/engine/error.hpp"
+#include "framework/engine/message_text.hpp"
+
 namespace flotilla::cli {
 
 void ReportCommandOptions::add_to(CLI::App& app) {
@@ -32,8 +35,14 @@ int report_command(const ReportCommandOptions& options) {
   return 0;
 }
 
-void write_report_after(const std::string& directory) {
-  say_written(write_report(directory, ReportOptions{}));
+int write_report_after(const std::string& directory, int code) {
+  try {
+    say_written(write_report(directory, ReportOptions{}));
+    return code;
+  } catch (const Error& e) {
+    std::cerr << "flotilla: error: " << bounded_message(e.what()) << "\n";
+    return 2;
+  }
 }
 
 }  // namespace flotilla::cli

@@ -18,7 +18,9 @@ struct ReportCommandOptions {
 // Writes DIR/report.html and says so; returns the exit code.
 int report_command(const ReportCommandOptions& options);
 
-// After `run --report`, `compare --report` or `sweep --report`: the report of `directory`.
-void write_report_after(const std::string& directory);
+// After `run --report`, `compare --report` or `sweep --report`: the report of `directory`
+// (of a run that failed too: its .partial files). Returns `code`, or 2 when the report
+// cannot be written (its error printed).
+int write_report_after(const std::string& directory, int code);
 
 }  // namespace flotilla::cli

@@ -138,7 +138,7 @@ int run_sweep(const SweepOptions& options, CaseDistribution& ranks) {
     if (failed > 0)
       std::cerr << "flotilla: warning: " << failed
                 << " case(s) failed; their reasons are in cases.csv\n";
-    if (options.report) write_report_after(options.out);
+    if (options.report && write_report_after(options.out, 0) != 0) return 2;
   }
   if (!complete) return 2;
   std::filesystem::remove(partial);

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "framework/engine/log_columns.hpp"
 #include "framework/engine/user_files.hpp"
 #include "framework/io/describe.hpp"
 #include "framework/io/json_loader.hpp"
@@ -105,10 +106,31 @@ Json conditions_of(const std::vector<ConditionResult>& conditions) {
 Json report_diagram(const std::string& file, const LoadOptions& options,
                     std::size_t max_drawn_blocks, const std::string& scratch_dir) {
   const LoadedDiagram diagram = load_diagram(file, options);
-  // Which logged columns each block's outputs give ("block.port[i]" -> "block").
-  std::map<std::string, Json> logged;
-  for (const auto& [column, signal] : diagram.log)
-    logged[signal.substr(0, signal.rfind('.'))].push_back(column);
+  // The CSV's columns as the run names them (a vector signal logged whole gives name[0],
+  // name[1], ...), each with the output port the log names ("block.port", a subsystem's
+  // port too) and the block whose output it is.
+  const System& system = diagram.system;
+  std::vector<int> owner(static_cast<std::size_t>(system.signal_size()), -1);
+  for (std::size_t b = 0; b < system.blocks().size(); ++b) {
+    const SystemBlock& sb = system.blocks()[b];
+    for (std::size_t p = 0; p < sb.output_offsets.size(); ++p)
+      for (int e = 0; e < sb.block->output_ports()[p].width; ++e)
+        owner[static_cast<std::size_t>(sb.output_offsets[p] + e)] = static_cast<int>(b);
+  }
+  const std::vector<LogColumn> resolved = resolve_log(system, diagram.log);
+  Json columns = Json::array();
+  std::map<std::string, Json> logged;  // block -> its columns
+  std::size_t next = 0;
+  for (const auto& [name, signal] : diagram.log) {
+    const std::string port = signal.substr(0, signal.find('[', signal.rfind('.')));
+    for (int i = 0; i < system.signal(signal).width; ++i, ++next) {
+      const LogColumn& c = resolved.at(next);
+      const int b = owner.at(static_cast<std::size_t>(c.offset));
+      const std::string block = b < 0 ? "" : system.blocks()[b].name;
+      columns.push_back({{"column", c.name}, {"port", port}, {"block", block}});
+      logged[block].push_back(c.name);
+    }
+  }
   WrittenBlocks written;
   Json blocks = Json::array();
   for (const auto& sb : diagram.system.blocks()) {
@@ -124,13 +146,11 @@ Json report_diagram(const std::string& file, const LoadOptions& options,
     block["logged"] = it == logged.end() ? Json::array() : it->second;
     blocks.push_back(std::move(block));
   }
-  Json log = Json::array();
-  for (const auto& [column, signal] : diagram.log) log.push_back({column, signal});
   Json out = {{"file", file},
               {"name", diagram.name},
               {"description", diagram.description},
               {"blocks", blocks},
-              {"log", log},
+              {"columns", columns},
               {"figures", diagram.figures},
               {"conditions", conditions_of(diagram.conditions)}};
   const std::size_t count = diagram.system.blocks().size();

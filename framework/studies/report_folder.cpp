@@ -1,7 +1,8 @@
 // Reads a folder written by `flotilla run`, `compare` or `sweep` into the report's model,
 // and writes DIR/report.html.
+#include <algorithm>
 #include <filesystem>
-#include <set>
+#include <vector>
 
 #include "framework/engine/user_files.hpp"
 #include "framework/engine/version.hpp"
@@ -13,13 +14,23 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// The complete file if there is one, else what a failed run kept (".partial"), else "".
-// Whatever the path is (a folder, a FIFO), reading it says so.
-std::string existing(const fs::path& dir, const std::string& name) {
+bool present(const fs::path& path) {
   std::error_code ec;
-  for (const std::string& candidate : {name, name + ".partial"})
-    if (fs::exists(fs::symlink_status(dir / candidate, ec))) return (dir / candidate).string();
-  return "";
+  return fs::exists(fs::symlink_status(path, ec));
+}
+
+// The complete file, or what a failed run kept (".partial") when there is no complete one
+// or the partial one is newer (the last run failed); "" if neither. Whatever the path is
+// (a folder, a FIFO), reading it says so.
+std::string existing(const fs::path& dir, const std::string& name) {
+  const fs::path complete = dir / name;
+  const fs::path partial = dir / (name + ".partial");
+  if (!present(partial)) return present(complete) ? complete.string() : "";
+  if (!present(complete)) return partial.string();
+  std::error_code ec1, ec2;
+  const auto complete_time = fs::last_write_time(complete, ec1);
+  const auto partial_time = fs::last_write_time(partial, ec2);
+  return !ec1 && !ec2 && partial_time > complete_time ? partial.string() : complete.string();
 }
 
 class FolderReader {
@@ -54,11 +65,15 @@ class FolderReader {
     if (run_file.empty() || signals.empty())
       throw DiagramError("report: " + dir.string() +
                          ": no run.json and signals.csv (not a folder that flotilla run wrote)");
+    const bool partial = run_file.ends_with(".partial");
+    // A failed run's files with the previous complete run's beside them.
+    const bool superseded = partial && present(dir / "run.json");
     const std::string metrics = existing(dir, "metrics.json");
     const std::string events = existing(dir, "events.csv");  // zero crossings, if any
     return {{"name", name},
             {"run", json(run_file)},
-            {"partial", run_file.ends_with(".partial")},
+            {"partial", partial},
+            {"superseded", superseded},
             {"metrics", metrics.empty() ? Json(nullptr) : json(metrics)},
             {"csv", log(signals)},
             {"events", events.empty() ? Json(nullptr) : Json(log(events))}};
@@ -70,12 +85,18 @@ class FolderReader {
   std::uintmax_t data_bytes_ = 0;
 };
 
-// What a run's diagram was loaded with: its variant choices, by path, as run.json records.
-LoadOptions options_of_run(const Json& run) {
+// What a run's diagram was loaded with, as run.json records: its variant choices by path
+// and its top-level parameters' values (--param included).
+LoadOptions options_of_run(const Json& run, const std::string& file) {
   LoadOptions options;
-  if (run.contains("variants") && run["variants"].is_object())
+  for (const char* key : {"variants", "parameters"})
+    if (run.contains(key) && !run[key].is_object())
+      throw DiagramError(SourceLocation{file, std::string("/") + key}, "expected an object");
+  if (run.contains("variants"))
     for (const auto& [path, choice] : run["variants"].items())
       if (choice.is_string()) options.variants[path] = choice.get<std::string>();
+  if (run.contains("parameters"))
+    for (const auto& [name, value] : run["parameters"].items()) options.parameters[name] = value;
   return options;
 }
 
@@ -99,16 +120,45 @@ Json diagram_part(const std::string& diagram, const LoadOptions& load, const std
 }
 
 // The compared variant: the last part of the path ("vessel1/adaptation") whose choice
-// differs between the runs.
+// differs between the runs (their variants checked by options_of_run).
 std::string compared_variant(const Json& runs) {
+  const auto variants = [](const Json& r) {
+    return r.at("run").contains("variants") ? r.at("run").at("variants") : Json::object();
+  };
   if (runs.size() < 2) return "";
-  const Json& first = runs[0]["run"]["variants"];
-  if (!first.is_object()) return "";
+  const Json first = variants(runs[0]);
   for (const auto& [path, choice] : first.items())
     for (const auto& r : runs)
-      if (r["run"]["variants"].value(path, Json()) != choice)
-        return path.substr(path.rfind('/') + 1);
+      if (variants(r).value(path, Json()) != choice) return path.substr(path.rfind('/') + 1);
   return "";
+}
+
+// A comparison's choices: comparison.json's, in its order (the command's), then any other
+// subfolder holding a run (a choice without metrics, or one that failed), by name.
+std::vector<std::string> compared_choices(const fs::path& dir, const Json& comparison,
+                                          const std::string& file) {
+  std::vector<std::string> choices;
+  for (const auto& [choice, metrics] : comparison.items()) {
+    if (!is_path_name(choice))
+      throw DiagramError(SourceLocation{file, ""},
+                         "the choice " + quoted_for_message(choice) + " is not a folder name");
+    choices.push_back(choice);
+  }
+  std::vector<std::string> others;
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!is_path_name(name) || !entry.is_directory(ec)) continue;
+    if (std::find(choices.begin(), choices.end(), name) != choices.end()) continue;
+    if (!existing(entry.path(), "run.json").empty()) others.push_back(name);
+  }
+  std::sort(others.begin(), others.end());
+  choices.insert(choices.end(), others.begin(), others.end());
+  if (choices.empty())
+    throw DiagramError(SourceLocation{file, ""},
+                       "no choice's run: expected the choices' metrics, or folders <choice>/ "
+                       "with a run.json");
+  return choices;
 }
 
 }  // namespace
@@ -126,19 +176,17 @@ Json report_model(const std::string& directory, const ReportOptions& options) {
   if (const std::string comparison = existing(dir, "comparison.json"); !comparison.empty()) {
     model["kind"] = "compare";
     model["comparison"] = reader.json(comparison);
-    for (const auto& [choice, metrics] : model["comparison"].items()) {
-      if (!is_path_name(choice))
-        throw DiagramError(SourceLocation{comparison, ""},
-                           "the choice " + quoted_for_message(choice) + " is not a folder name");
+    std::vector<LoadOptions> loads;
+    for (const std::string& choice : compared_choices(dir, model["comparison"], comparison)) {
       runs.push_back(reader.run(dir / choice, choice));
+      loads.push_back(options_of_run(runs.back()["run"], existing(dir / choice, "run.json")));
     }
-    if (runs.empty())
-      throw DiagramError(SourceLocation{comparison, ""}, "expected the runs' metrics by choice");
     model["variant"] = compared_variant(runs);
-    for (const auto& r : runs) {
-      const std::string file = (dir / r["name"].get<std::string>() / "run.json").string();
-      Json d = diagram_part(diagram_of(r["run"], file, options), options_of_run(r["run"]), file,
-                            options, directory);
+    for (std::size_t i = 0; i < runs.size(); ++i) {
+      const Json& r = runs[i];
+      const std::string file = existing(dir / r["name"].get<std::string>(), "run.json");
+      Json d =
+          diagram_part(diagram_of(r["run"], file, options), loads[i], file, options, directory);
       d["choice"] = r["name"];
       diagrams.push_back(std::move(d));
     }
@@ -160,7 +208,8 @@ Json report_model(const std::string& directory, const ReportOptions& options) {
     runs.push_back(reader.run(dir, ""));
     const std::string file = existing(dir, "run.json");
     diagrams.push_back(diagram_part(diagram_of(runs[0]["run"], file, options),
-                                    options_of_run(runs[0]["run"]), file, options, directory));
+                                    options_of_run(runs[0]["run"], file), file, options,
+                                    directory));
   } else {
     throw DiagramError("report: " + directory +
                        ": not a folder that flotilla run, compare or sweep wrote (no run.json, "

@@ -103,7 +103,9 @@
     const first = runs[0] ? runs[0].run : null;
     const name = first ? first.name : (model.sweep ? model.sweep.summary.sweep : '');
     const status = runs.map((r) => (r.name ? r.name + ': ' : '') + r.run.status +
-      (r.partial ? ' (partial: the run did not complete)' : ''));
+      (r.partial ? ' (from its .partial files: the run did not complete' +
+        (r.superseded ? '; the previous complete run\'s files are still in the folder' : '') +
+        ')' : ''));
     return el('header', {},
       el('h1', {}, 'Flotilla ' + model.kind + ': ' + name),
       el('p', { class: 'meta' }, 'Folder ' + model.folder + ' · flotilla ' + model.flotilla +
@@ -138,11 +140,17 @@
       parts.push(el('details', { open: '' }, el('summary', {}, 'Sweep run'),
         keyValues(model.sweep.run)));
     }
-    const conditions = (model.diagrams[0] || {}).conditions || [];
-    if (conditions.length) {
-      parts.push(el('h3', {}, 'Conditions'), table(['condition', 'source', 'value', 'must be',
-        'holds'], conditions.map((c) => [c.name, c.source, number(c.value), c.must_be,
-        c.holds ? 'holds' : 'FAILS'])));
+    // Each run's conditions as run.json records them (its parameters), else the diagram's.
+    const sources = runs.length ? runs.map((r, i) => ({ name: r.name,
+      conditions: r.run.conditions && typeof r.run.conditions === 'object'
+        ? Object.entries(r.run.conditions).map(([name, c]) => ({ name, ...c }))
+        : (model.diagrams[i] || model.diagrams[0]).conditions }))
+      : [{ name: '', conditions: (model.diagrams[0] || {}).conditions || [] }];
+    for (const source of sources) {
+      if (!source.conditions || !source.conditions.length) continue;
+      parts.push(el('h3', {}, 'Conditions' + (source.name ? ' (' + source.name + ')' : '')),
+        table(['condition', 'source', 'value', 'must be', 'holds'], source.conditions.map((c) =>
+          [c.name, c.source, number(c.value), c.must_be, c.holds ? 'holds' : 'FAILS'])));
     }
     return section('Run', 'run', parts);
   }
@@ -206,7 +214,12 @@
       }))),
       hooks: { setScale: [(u, key) => { if (key === 'x') linkTime(u); }] },
     };
+    // A new plot takes the window the others show (and does not push its own on them).
+    syncingScale = true;
     const u = new uPlot(opts, [time].concat(series.map((s) => s.values)), container);
+    const current = timePlots.find((p) => p.data[0] !== null);
+    if (current) u.setScale('x', { min: current.scales.x.min, max: current.scales.x.max });
+    syncingScale = false;
     timePlots.push(u);
     return u;
   }
@@ -284,18 +297,32 @@
 
   const diagram = model.diagrams[0] || { blocks: [], log: [], figures: {} };
 
-  // Groups of columns: the columns one block output port gives ("block.port[i]"), in log order.
+  // Groups of columns: the columns one block output port gives, in log order.
   function signalGroups() {
     const columns = runs.length ? runs[0].table.columns.slice(1) : [];
-    const signalOf = new Map(diagram.log.map(([column, signal]) => [column, signal]));
+    const portOf = new Map((diagram.columns || []).map((c) => [c.column, c.port]));
     const groups = new Map();
     for (const c of columns) {
-      const signal = signalOf.get(c) || c;
-      const port = signal.replace(/\[[0-9:]+\]$/, '');
+      const port = portOf.get(c) || c;
       if (!groups.has(port)) groups.set(port, []);
       groups.get(port).push(c);
     }
     return [...groups.entries()].map(([port, cols]) => ({ port, columns: cols }));
+  }
+
+  function sameArray(a, b) {
+    if (a.length !== b.length) return false;
+    for (let i = 0; i < a.length; i++) if (a[i] !== b[i]) return false;
+    return true;
+  }
+
+  // Series of different runs on one time axis: the union of their times (uPlot.join), each
+  // series null where its run has no row. `parts`: [{time, values: [arrays]}].
+  function alignTimes(parts) {
+    if (parts.every((p) => sameArray(p.time, parts[0].time))) {
+      return [parts[0].time].concat(parts.flatMap((p) => p.values));
+    }
+    return uPlot.join(parts.map((p) => [p.time].concat(p.values)));
   }
 
   const cards = new Map();  // column -> card
@@ -303,20 +330,26 @@
   function drawCard(card) {
     if (card.plot) return card.plot;
     const series = [];
-    card.group.columns.forEach((column, k) => {
-      for (const r of runs) {
+    const parts = [];
+    card.columnOfSeries = [];
+    runs.forEach((r, ri) => {
+      const values = [];
+      card.group.columns.forEach((column, k) => {
         const index = r.table.columns.indexOf(column);
-        if (index < 0) continue;
+        if (index < 0) return;
+        values.push(r.table.values[index]);
+        card.columnOfSeries.push(column);
         series.push({
           label: compare ? column + ' (' + r.name + ')' : column,
-          values: r.table.values[index],
-          color: compare ? palette[(k * runs.length + runs.indexOf(r)) % 10] : palette[k % 10],
-          dash: compare && runs.indexOf(r) > 0 ? [6, 3] : undefined,
+          color: compare ? palette[(k * runs.length + ri) % 10] : palette[k % 10],
+          dash: compare && ri > 0 ? [6, 3] : undefined,
         });
-      }
+      });
+      if (values.length) parts.push({ time: r.table.values[0], values });
     });
-    const time = runs[0].table.values[0];
-    card.plot = timePlot(card.body, card.group.port, time, series);
+    const data = alignTimes(parts);
+    card.plot = timePlot(card.body, card.group.port, data[0],
+      series.map((s, i) => ({ ...s, values: data[i + 1] })));
     for (const c of card.group.columns) api.plots.set(c, card.plot);
     return card.plot;
   }
@@ -362,9 +395,16 @@
     card.node.scrollIntoView({ block: 'center' });
     card.node.classList.add('flash');
     setTimeout(() => card.node.classList.remove('flash'), 900);
-    const series = plot.series.slice(1).filter((s) => s.label.split(' (')[0] === column);
-    return { column, series: series.length, points: plot.data[0].length,
-      runs: series.map((s) => s.label) };
+    const shown = [];
+    card.columnOfSeries.forEach((c, i) => {
+      if (c !== column) return;
+      const values = plot.data[i + 1];
+      let points = 0;
+      for (const v of values) if (v !== null && v !== undefined) points++;
+      shown.push({ label: plot.series[i + 1].label, points });
+    });
+    return { column, series: shown.length, points: plot.data[0].length,
+      runs: shown.map((s) => s.label), pointsPerSeries: shown.map((s) => s.points) };
   }
   api.showSignal = showSignal;
   api.columns = () => (runs.length ? runs[0].table.columns.slice(1) : []);
@@ -493,9 +533,13 @@
         figure.append(holder);
         const isTime = (panel.series || []).every((s) => s.x === 'time');
         body.push(() => {
-          api.figurePlots.push(isTime
-            ? timePlot(holder, panel.title, series[0].x, series.map((s) => ({ ...s, values: s.y })))
-            : xyPlot(holder, panel, series));
+          if (!isTime) {
+            api.figurePlots.push(xyPlot(holder, panel, series));
+            return;
+          }
+          const data = alignTimes(series.map((s) => ({ time: s.x, values: [s.y] })));
+          api.figurePlots.push(timePlot(holder, panel.title, data[0],
+            series.map((s, i) => ({ ...s, values: data[i + 1] }))));
         });
       }
       if (figure.childElementCount > 1) body.push(figure);
@@ -553,11 +597,13 @@
     if (!model.sweep) return null;
     const summary = model.sweep.summary;
     const groups = summary.groups || [];
-    const metrics = Object.keys((groups[0] || {}).metrics || {});
+    const metrics = [...new Set(groups.flatMap((g) => Object.keys(g.metrics || {})))];
     const parts = [el('p', {}, summary.description || ''), table(['group', 'cases', 'failed']
       .concat(metrics.map((m) => m + ' (mean ± std)')), groups.map((g) => [g.group, g.cases,
       g.failed].concat(metrics.map((m) => (g.metrics[m]
       ? number(g.metrics[m].mean) + ' ± ' + number(g.metrics[m].std) : '')))))];
+    const spread = summary.seeds > 1 ? 'min to max over ' + summary.seeds + ' seeds'
+      : 'min to max over each group\'s cases';
     // A numeric setting is an axis; the other settings make the series.
     const settingNames = Object.keys((groups[0] || {}).settings || {});
     const axis = settingNames.find((s) => groups.every((g) => typeof g.settings[s] === 'number'));
@@ -586,7 +632,7 @@
         });
         const log = xs.every((x) => x > 0) && xs[xs.length - 1] / xs[0] >= 100;
         draws.push(() => new uPlot({
-          title: m + ' against ' + axis + ' (mean; min to max over ' + summary.seeds + ' seeds)',
+          title: m + ' against ' + axis + ' (mean; ' + spread + ')',
           width: plotWidth(holder), height: 260, bands,
           scales: { x: { time: false, distr: log ? 3 : 1 } },
           axes: [{ label: axis }, {}],

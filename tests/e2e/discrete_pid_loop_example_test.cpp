@@ -16,7 +16,8 @@
 namespace flotilla {
 namespace {
 
-constexpr double kT = 0.1, kTau = 1.0, kP = 3.0, kI = 10.0, kD = 0.05, kN = 20.0, kMax = 1.5;
+constexpr double kSampleTime = 0.1, kTau = 1.0, kP = 3.0, kI = 10.0, kD = 0.05, kN = 20.0,
+                 kMax = 1.5;
 
 TEST(DiscretePidLoopExample, MatchesTheZeroOrderHoldRecurrence) {
   const test::ExampleRun r =
@@ -25,19 +26,19 @@ TEST(DiscretePidLoopExample, MatchesTheZeroOrderHoldRecurrence) {
   const std::vector<double> x = r.sink.column("x"), u = r.sink.column("u");
   const std::vector<double>& t = r.sink.times();
   ASSERT_EQ(t.size(), 121u);  // every 0.05 s: the hits and the midpoints between them
-  const double phi = std::exp(-kT / kTau), half = std::exp(-kT / (2.0 * kTau));
+  const double phi = std::exp(-kSampleTime / kTau), half = std::exp(-kSampleTime / (2.0 * kTau));
   double xk = 0.0, xi = 0.0, d = 0.0, e_prev = 0.0, worst = 0.0, peak = 0.0;
   int limited = 0, settled_at = -1;
   for (int k = 0; k < 60; ++k) {
-    const double e = (k * kT > 0.25 ? 1.0 : 0.0) - xk;
-    d = (d + kD * kN * (e - e_prev)) / (1.0 + kN * kT);
+    const double e = (k * kSampleTime > 0.25 ? 1.0 : 0.0) - xk;
+    d = (d + kD * kN * (e - e_prev)) / (1.0 + kN * kSampleTime);
     const double uk = kP * e + xi + d, yk = std::clamp(uk, -kMax, kMax);
     const bool clamp = uk != yk && (uk > yk) == (kI * e > 0.0) && kI * e != 0.0;
     limited += uk != yk;
     worst = std::max(worst, std::fabs(x[2 * k] - xk));
     worst = std::max(worst, std::fabs(x[2 * k + 1] - (half * xk + (1.0 - half) * yk)));
     EXPECT_NEAR(u[2 * k + 1], yk, 1e-9) << "u held after t_" << k;
-    if (!clamp) xi += kT * kI * e;
+    if (!clamp) xi += kSampleTime * kI * e;
     e_prev = e;
     xk = phi * xk + (1.0 - phi) * yk;
     peak = std::max(peak, x[2 * k]);  // the simulated plant at the hits
@@ -51,7 +52,7 @@ TEST(DiscretePidLoopExample, MatchesTheZeroOrderHoldRecurrence) {
   std::printf(
       "discrete_pid_loop: %d limited hits, overshoot %.4f, within 2%% from t = %.1f s, "
       "largest |x - recurrence| %.3g\n",
-      limited, peak - 1.0, settled_at * kT, worst);
+      limited, peak - 1.0, settled_at * kSampleTime, worst);
 }
 
 }  // namespace

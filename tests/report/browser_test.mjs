@@ -44,17 +44,19 @@ async function common(browser, page, { blocks, choices, dir }) {
   const names = await page.evaluate(() => window.flotillaReport.model.diagrams[0].blocks.map((b) => b.name));
   assert.deepEqual([...titles].sort(), [...names].sort(), 'the nodes are the blocks');
   if (choices.length) {
-    const shape = csvShape(path.join(dir, choices[0] || '', 'signals.csv'));
+    const shapes = choices.map((c) => csvShape(path.join(dir, c, 'signals.csv')));
+    const shape = shapes[0];
     const columns = await page.evaluate(() => window.flotillaReport.columns());
     assert.deepEqual(columns, shape.columns, 'every logged column is offered');
     for (const column of shape.columns) {
       const shown = await page.evaluate((c) => window.flotillaReport.showSignal(c), column);
-      assert.equal(shown.points, shape.rows, column + ': every row plotted');
       assert.equal(shown.series, choices.length, column + ': one series per run');
-      for (const choice of choices.filter((c) => c)) {
-        assert.ok(shown.runs.some((label) => label.endsWith('(' + choice + ')')),
-          column + ': ' + choice + ' overlaid');
-      }
+      // Each run's series has every row of its own signals.csv, on the union of the times.
+      choices.forEach((choice, i) => {
+        assert.equal(shown.pointsPerSeries[i], shapes[i].rows, column + ' (' + choice + '): every row plotted');
+        if (choice) assert.ok(shown.runs[i].endsWith('(' + choice + ')'), column + ': ' + choice + ' overlaid');
+      });
+      assert.ok(shown.points >= Math.max(...shapes.map((x) => x.rows)), column + ': the times of every run');
     }
     // A plot's canvas has drawn lines: some pixels are not transparent.
     const inked = await page.evaluate(() => {
@@ -76,6 +78,21 @@ async function common(browser, page, { blocks, choices, dir }) {
   }, first);
   const panel = await page.$eval('.block-panel h3', (h) => h.textContent);
   assert.equal(panel, first, 'clicking a block shows its parameters');
+  await page.evaluate(() => window.scrollTo(0, 0));
+  // A block's logged signal, clicked in its panel, is plotted and its plot scrolled to.
+  const withLog = await page.evaluate(() => window.flotillaReport.model.diagrams[0].blocks
+    .filter((b) => b.logged.length).map((b) => [b.name, b.logged[0]]).pop());
+  if (withLog && choices.length) {
+    await page.evaluate((name) => {
+      for (const n of document.querySelectorAll('#diagram svg g.node')) {
+        if (n.querySelector('title').textContent === name) n.dispatchEvent(new MouseEvent('click'));
+      }
+    }, withLog[0]);
+    await page.evaluate(() => document.querySelector('.block-panel button.signal').click());
+    assert.ok(await page.evaluate((c) => window.flotillaReport.plots.has(c), withLog[1]),
+      withLog[1] + ' plotted from ' + withLog[0] + "'s panel");
+    assert.ok(await page.$('.card.flash'), 'and its plot shown');
+  }
   await page.evaluate(() => window.scrollTo(0, 0));
   const png = await page.screenshot({ fullPage: false });
   fs.writeFileSync(path.join(dir, 'screenshot.png'), png);
@@ -108,7 +125,12 @@ check('a run: diagram with a subsystem, every signal', async (browser) => {
 
 check('a compare: both choices overlaid, metrics side by side with the ratio', async (browser) => {
   const dir = path.join(work, 'compare');
-  run(['compare', msd, '--variant', 'force=step,sine', '--no-figures', '--out', dir, '--report']);
+  run(['compare', msd, '--variant', 'force=step,sine', '--no-figures', '--out', dir]);
+  // The sine run ends early (as a run that a Stop block ends would): its rows are its own.
+  const sine = path.join(dir, 'sine', 'signals.csv');
+  const lines = fs.readFileSync(sine, 'utf8').split('\n');
+  fs.writeFileSync(sine, lines.slice(0, 700).join('\n') + '\n');
+  run(['report', dir]);
   const page = await openReport(browser, path.join(dir, 'report.html'));
   await common(browser, page, { blocks: blockCount(msd), choices: ['step', 'sine'], dir });
   const comparison = JSON.parse(fs.readFileSync(path.join(dir, 'comparison.json'), 'utf8'));
@@ -129,6 +151,16 @@ check('a compare: both choices overlaid, metrics side by side with the ratio', a
   await page.evaluate(() => window.flotillaReport.zoomOut(2));
   windows = await page.evaluate(() => window.flotillaReport.timeWindows());
   for (const w of windows) assert.deepEqual(w, [2, 10], 'and zooming out');
+  // reset: every plot's whole run again.
+  await page.evaluate(() => [...document.querySelectorAll('#signals button')].find((b) => b.textContent === 'reset').click());
+  windows = await page.evaluate(() => window.flotillaReport.timeWindows());
+  for (const w of windows) assert.deepEqual(w, [0, 20], 'reset shows the whole run');
+  // A legend entry hides its series, a second click shows it again.
+  const shown = () => page.evaluate(() => window.flotillaReport.plots.get('x').series[1].show);
+  await page.evaluate(() => document.querySelector('#signals .u-legend .u-series:nth-child(2) th').click());
+  assert.equal(await shown(), false, 'a legend click hides the series');
+  await page.evaluate(() => document.querySelector('#signals .u-legend .u-series:nth-child(2) th').click());
+  assert.equal(await shown(), true, 'and shows it again');
   // The figures section overlays the choices as the diagram's figures say.
   assert.ok(await page.evaluate(() => window.flotillaReport.figurePlots.length) >= 1, 'figures plotted');
 });
@@ -166,11 +198,27 @@ check('a run with zero crossings: its events listed', async (browser) => {
   assert.equal(listed, Math.min(events, 1000), 'every event listed');
 });
 
+check('a compare without metrics: every choice folder reported', async (browser) => {
+  const dir = path.join(work, 'no_metrics');
+  const diagram = 'diagrams/examples/saturated_pi.json';
+  run(['compare', diagram, '--variant', 'anti_windup=on,off', '--no-figures', '--out', dir, '--report']);
+  const page = await openReport(browser, path.join(dir, 'report.html'));
+  await common(browser, page, { blocks: blockCount(diagram), choices: ['off', 'on'], dir });
+});
+
 check('the formation: clusters per vessel, every one of its blocks drawn', async (browser) => {
   const dir = path.join(work, 'formation');
   run(['run', 'diagrams/paper/formation.json', '--t-final', '1', '--out', dir]);
   run(['report', dir]);
   const page = await openReport(browser, path.join(dir, 'report.html'));
+  // A zoom holds for the plots drawn later (as they come into view, or are asked for).
+  await page.evaluate(() => window.flotillaReport.setTime(0.2, 0.6));
+  const last = await page.evaluate(() => window.flotillaReport.columns().pop());
+  await page.evaluate((c) => window.flotillaReport.showSignal(c), last);
+  await page.evaluate(() => new Promise((r) => setTimeout(r, 300)));
+  const windows = await page.evaluate(() => window.flotillaReport.timeWindows());
+  assert.ok(windows.length > 3, 'plots drawn');
+  for (const w of windows) assert.deepEqual(w, [0.2, 0.6], 'a later plot keeps the zoom');
   await common(browser, page, { blocks: blockCount('diagrams/paper/formation.json'), choices: [''], dir });
   const clusters = await page.$$eval('#diagram svg g.cluster', (c) => c.length);
   assert.ok(clusters >= 5, 'a cluster per vessel (' + clusters + ')');

@@ -70,7 +70,10 @@ TEST(Report, ARunsModelCarriesItsFilesAndItsDiagram) {
   EXPECT_EQ(force["outputs"][0]["name"], "y");
   EXPECT_EQ(block_named(d, "plant/dynamics")["inputs"][0]["source"], "force.y");
   EXPECT_EQ(block_named(d, "plant/dynamics")["continuous_states"], 2);
-  EXPECT_EQ(d["log"][0], Json({"x", "plant/position.y"}));
+  EXPECT_EQ(d["columns"][0],
+            Json({{"column", "x"}, {"port", "plant/position.y"}, {"block", "plant/split"}}));
+  // Logged through the subsystem's port, x is the Demux's output: its panel lists it.
+  EXPECT_EQ(block_named(d, "plant/split")["logged"], Json({"x", "v"}));
 }
 
 TEST(Report, ACompareCarriesEveryChoiceAndTheComparedVariant) {
@@ -171,8 +174,14 @@ TEST(Report, BadFoldersAreRefusedWithTheirFileNamedAndThePreviousReportKept) {
        }},
       {"comparison_escapes", "is not a folder name",
        [](const std::string& d) { write(d + "/comparison.json", "{\"../x\": {}}"); }},
-      {"comparison_empty", "expected the runs' metrics by choice",
+      {"comparison_empty", "no choice's run",
        [](const std::string& d) { write(d + "/comparison.json", "{}"); }},
+      {"variants_not_object", "run.json: /variants: expected an object",
+       [](const std::string& d) {
+         Json run = Json::parse(test::read_file(d + "/run.json"));
+         run["variants"] = nullptr;
+         write(d + "/run.json", run.dump());
+       }},
       {"sweep_half", "summary.json without sweep.json and cases.csv",
        [](const std::string& d) { write(d + "/summary.json", "{\"diagram\": \"x.json\"}"); }},
   };
@@ -224,6 +233,37 @@ TEST(Report, TheDiagramOptionFindsAMovedDiagramAndAPartialRunIsReported) {
   EXPECT_TRUE(model["runs"][0]["partial"].get<bool>());
   EXPECT_EQ(model["diagrams"][0]["file"], msd());
   EXPECT_EQ(model["diagrams"][0]["blocks"].size(), 3u);
+}
+
+TEST(Report, TheDiagramIsLoadedWithTheRunsParameters) {
+  const std::string dir = test::temp_dir("report_parameters");
+  write(dir + "/cond.json", R"json({"name": "cond", "parameters": {"mu": 1},
+    "blocks": [{"name": "c", "type": "Constant", "params": {"value": "=mu"}}],
+    "connections": [], "log": {"y": "c.y"}, "solver": {"t_final": 1},
+    "conditions": [{"name": "mu_positive", "expression": "=mu", "must_be": "> 0"}]})json");
+  const auto r =
+      test::run_flotilla("run " + dir + "/cond.json --param mu=-1 --out " + dir + "/out --report");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const Json model = report_model(dir + "/out", {});
+  const Json& condition = model["diagrams"][0]["conditions"][0];
+  EXPECT_EQ(condition["name"], "mu_positive");
+  EXPECT_EQ(condition["value"], -1.0);  // the run's --param, not the file's default
+  EXPECT_FALSE(condition["holds"].get<bool>());
+}
+
+TEST(Report, AFailedRunIsReportedFromItsPartialFilesNotFromTheOlderCompleteOnes) {
+  const std::string out = test::temp_dir("report_failed_run");
+  const std::string diagram = test::source_dir() + "/diagrams/examples/van_der_pol_fcn.json";
+  ASSERT_EQ(test::run_flotilla("run " + diagram + " --out " + out).exit_code, 0);
+  const auto r = test::run_flotilla("run " + diagram + " --solver rk4 --rk4-step 0.1 --out " + out +
+                                    " --report");
+  ASSERT_EQ(r.exit_code, 2) << r.out << r.err;  // the rk4 run diverges
+  EXPECT_NE(r.out.find("report.html"), std::string::npos) << r.out;
+  const Json model = report_model(out, {});
+  EXPECT_TRUE(model["runs"][0]["partial"].get<bool>());
+  EXPECT_TRUE(model["runs"][0]["superseded"].get<bool>());
+  EXPECT_EQ(model["runs"][0]["run"]["status"], "failed");
+  EXPECT_EQ(model["runs"][0]["csv"], test::read_file(out + "/signals.csv.partial"));
 }
 
 TEST(Graph, ABlocksLabelIsItsNameOverItsType) {
