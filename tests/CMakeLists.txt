@@ -30,6 +30,10 @@ add_dependencies(flotilla_tests flotilla flotilla_test_plugin flotilla_test_plug
 if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
   target_compile_options(flotilla_tests PRIVATE -fno-sanitize=undefined)
 endif()
+# The tests' own code at -O1 in a Release build: it compiles in two thirds of the time of
+# -O3 (tests/blocks/catalog_test.cpp: 23 s against 36 s), and the tests were half of a
+# build's compile time; the code under test (the libraries, the command line) keeps -O3.
+target_compile_options(flotilla_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 gtest_discover_tests(flotilla_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
 # The diagram schema: every diagrams/**/*.json validates against schema/diagram.schema.json,
