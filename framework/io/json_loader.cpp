@@ -40,7 +40,7 @@ struct Exports {
 
 class Loader {
  public:
-  explicit Loader(const LoadOptions& options) : options_(options), variants_(options.variants) {}
+  explicit Loader(const LoadOptions& o) : options_(o), variants_(o.variants, o.style) {}
 
   // Loads the file at `path`, or `given` (its text already parsed) as if it were that file.
   LoadedDiagram load(const std::string& path, const Json* given = nullptr) {
@@ -52,8 +52,9 @@ class Loader {
     for (const auto& [name, value] : options_.parameters)
       if (std::find(declared.begin(), declared.end(), name) == declared.end())
         throw DiagramError(SourceLocation{path, ""},
-                           "--param " + shown(name) + ": the diagram has no parameter '" +
-                               shown(name) + "' (its parameters: " + join_or_none(declared) + ")");
+                           parameter_override_text(options_.style, shown(name)) +
+                               ": the diagram has no parameter '" + shown(name) +
+                               "' (its parameters: " + join_or_none(declared) + ")");
     std::map<std::string, Json> values(options_.parameters.begin(), options_.parameters.end());
     Scope scope = load_file(path, root, "", {}, std::move(values), {}, nullptr, &out);
     variants_.check_overrides_used(path);

@@ -23,6 +23,17 @@ namespace flotilla {
 inline constexpr std::int64_t kDefaultMaxBlocks = 1'000'000;
 inline constexpr std::size_t kMaxSubsystemDepth = 100;
 
+// How messages name the choices and values given to the loader: as the command line's
+// options ("--variant adaptation=x", "--param k") or as the Python API's keywords
+// ("variants={'adaptation': 'x'}", "params={'k': ...}").
+enum class OverrideStyle { kCommandLine, kPython };
+
+// "--variant name=choice" or "variants={'name': 'choice'}".
+std::string variant_override_text(OverrideStyle style, const std::string& name,
+                                  const std::string& choice);
+// "--param name" or "params={'name': ...}".
+std::string parameter_override_text(OverrideStyle style, const std::string& name);
+
 struct LoadOptions {
   // Variant choices by variant name ("adaptation") or by path ("vessel1/adaptation");
   // these win over the file's defaults and the instances' bindings.
@@ -32,6 +43,8 @@ struct LoadOptions {
   // The most blocks (leaf blocks, Inports and Outports) the expanded diagram may have
   // (--max-blocks).
   std::int64_t max_blocks = kDefaultMaxBlocks;
+  // How messages name `variants` and `parameters`.
+  OverrideStyle style = OverrideStyle::kCommandLine;
 };
 
 struct VariantInfo {

@@ -78,7 +78,7 @@ std::string VariantSelector::choose(const Json& spec, const std::string& name,
   for (const std::string& key : {name, full})
     if (auto it = overrides_.find(key); it != overrides_.end()) {
       choice = it->second;
-      source = "--variant " + key + "=" + choice;
+      source = variant_override_text(style_, key, choice);
       used_overrides_.insert(key);
     }
   if (choice.empty())
@@ -96,9 +96,10 @@ void VariantSelector::check_overrides_used(const std::string& file) const {
     std::vector<std::string> known;
     for (const auto& v : chosen_)
       known.push_back(v.path + " (" + join_or_none(v.choices, "|") + ")");
-    throw DiagramError(SourceLocation{file, ""},
-                       "--variant " + name + "=" + choice + ": the diagram has no variant '" +
-                           name + "' (its variants: " + join_or_none(known) + ")");
+    throw DiagramError(SourceLocation{file, ""}, variant_override_text(style_, name, choice) +
+                                                     ": the diagram has no variant '" + name +
+                                                     "' (its variants: " + join_or_none(known) +
+                                                     ")");
   }
 }
 

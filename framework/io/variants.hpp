@@ -23,8 +23,8 @@ struct Fragment {
 class VariantSelector {
  public:
   // `overrides`: the choices given on the command line (LoadOptions::variants).
-  explicit VariantSelector(const std::map<std::string, std::string>& overrides)
-      : overrides_(overrides) {}
+  VariantSelector(const std::map<std::string, std::string>& overrides, OverrideStyle style)
+      : overrides_(overrides), style_(style) {}
 
   // The fragments of `root` (a diagram file) to load: the file itself, then the active
   // choice of each of its variants. `prefix` is the instance path ("vessel1/", "" at top);
@@ -34,7 +34,7 @@ class VariantSelector {
                                   const std::map<std::string, std::string>& bindings,
                                   const SourceLocation& bound_at);
 
-  // Every --variant given must name a variant of the diagram (once all files are loaded).
+  // Every choice given must name a variant of the diagram (once all files are loaded).
   void check_overrides_used(const std::string& file) const;
 
   // Every active variant, in file order.
@@ -50,6 +50,7 @@ class VariantSelector {
                      const SourceLocation& bound_at);
 
   const std::map<std::string, std::string>& overrides_;
+  OverrideStyle style_;
   std::set<std::string> used_overrides_;
   std::vector<VariantInfo> chosen_;
 };

@@ -42,6 +42,7 @@ LoadOptions load_options(const std::map<std::string, std::string>& variants,
   for (const auto& [name, value] : parameters.items()) options.parameters[name] = value;
   if (max_blocks <= 0) throw DiagramError("max_blocks: expected a positive number of blocks");
   options.max_blocks = max_blocks;
+  options.style = OverrideStyle::kPython;
   return options;
 }
 

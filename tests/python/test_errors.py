@@ -126,3 +126,17 @@ def test_numpy_numbers_are_numbers_and_bools_are_not(repo):
         d.run(t_final=np.bool_(True))
     with pytest.raises(flotilla.DiagramError, match="expected a string, got int"):
         d.run(solver=3)
+
+
+def test_unknown_variants_and_parameters_are_named_as_the_keywords_given(repo):
+    # Python's keywords, not the command line's options.
+    msd = repo / "diagrams/examples/mass_spring_damper.json"
+    with pytest.raises(flotilla.DiagramError,
+                       match=r"variants=\{'nope': 'x'\}: the diagram has no variant 'nope'"):
+        flotilla.load(msd, variants={"nope": "x"})
+    with pytest.raises(flotilla.DiagramError,
+                       match=r"/variants/force: variants=\{'force': 'x'\}: no choice 'x'"):
+        flotilla.load(msd, variants={"force": "x"})
+    with pytest.raises(flotilla.DiagramError,
+                       match=r"params=\{'zeta': \.\.\.\}: the diagram has no parameter 'zeta'"):
+        flotilla.load(msd, params={"zeta": 1})
