@@ -38,47 +38,6 @@ bool same_time(double a, double b) {
 
 }  // namespace
 
-// The steps of `steps` (continuous blocks, in execution order) whose outputs the blocks
-// marked in `readers` read (those with state: their derivatives; those with surfaces:
-// their zero crossings), directly or through other outputs: walking backwards from the
-// readers' inputs, a step is kept when one of its ports is read, and then the inputs it
-// feeds through are read too. A step that computes all its block's ports reads the inputs
-// of every port.
-std::vector<OutputStep> steps_read_by(const System& system, const std::vector<OutputStep>& steps,
-                                      const std::vector<char>& readers) {
-  const auto& blocks = system.blocks();
-  const std::vector<OutputStep> writer = system.signal_writers();
-  std::vector<std::vector<char>> read(blocks.size());
-  for (std::size_t b = 0; b < blocks.size(); ++b)
-    read[b].assign(blocks[b].block->output_ports().size(), 0);
-  auto mark_input = [&](int b, int i) {
-    const SystemBlock& sb = blocks[b];
-    for (int k = 0; k < sb.block->input_ports()[i].width; ++k) {
-      const OutputStep& w = writer[sb.input_offsets[i] + k];
-      if (w.block >= 0) read[w.block][w.port] = 1;
-    }
-  };
-  for (std::size_t b = 0; b < blocks.size(); ++b)
-    if (readers[b] != 0)
-      for (std::size_t i = 0; i < blocks[b].input_offsets.size(); ++i)
-        mark_input(static_cast<int>(b), static_cast<int>(i));
-  std::vector<OutputStep> kept;
-  for (auto it = steps.rbegin(); it != steps.rend(); ++it) {
-    const Block& block = *blocks[it->block].block;
-    const int ports = static_cast<int>(block.output_ports().size());
-    const int first = it->port >= 0 ? it->port : 0;
-    const int last = it->port >= 0 ? it->port + 1 : ports;
-    bool is_read = false;
-    for (int p = first; p < last; ++p) is_read = is_read || read[it->block][p] != 0;
-    if (!is_read) continue;
-    kept.push_back(*it);
-    for (int p = first; p < last; ++p)
-      for (int i : block.output_ports()[p].feedthrough_inputs) mark_input(it->block, i);
-  }
-  std::reverse(kept.begin(), kept.end());
-  return kept;
-}
-
 Simulator::Simulator(const System& system, SolverSettings settings)
     : system_(system), settings_(std::move(settings)) {
   validate(settings_);
@@ -326,7 +285,13 @@ void Simulator::event(RunState& run, bool outputs_ready, bool major) {
   if (!outputs_ready) {
     shared_.time = run.t;
     shared_.continuous_state = x_.data();
-    compute_outputs(any_hit ? system_.execution_order() : continuous_steps_, any_hit);
+    // A row alone (no hit, no major step, not the end) needs only the logged columns' steps;
+    // the others are computed where they are used (the right-hand side, hits, major steps).
+    const bool row_only = !any_hit && !major && !same_time(run.t, settings_.final_time);
+    compute_outputs(any_hit    ? system_.execution_order()
+                    : row_only ? log_steps_
+                               : continuous_steps_,
+                    any_hit);
   }
   if (major || any_hit) major_step(run, true);
   if (log_now) {
@@ -401,6 +366,8 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
   RunResult result;
   const double tf = settings_.final_time;
   begin_log(columns, sink);
+  // An output row between hits and major steps computes only what the columns read.
+  log_steps_ = steps_for_columns(system_, continuous_steps_, columns);
   RunState run{columns, sink, result, make_integrator(settings_, *this, system_.state_size()),
                first_ticks()};
   run.t = settings_.start_time;

@@ -86,6 +86,10 @@ void refuse_fixed_step(const SolverSettings& settings, const SystemBlock& sb,
 // marked in `readers` (one flag per block) read, directly or through other outputs.
 std::vector<OutputStep> steps_read_by(const System& system, const std::vector<OutputStep>& steps,
                                       const std::vector<char>& readers);
+// The steps of `steps` that the log's columns read, directly or through other outputs.
+std::vector<OutputStep> steps_for_columns(const System& system,
+                                          const std::vector<OutputStep>& steps,
+                                          const std::vector<LogColumn>& columns);
 
 // A linearization input point (Simulink's "input perturbation"): a perturbation added to
 // `signal` as its readers see it; with block >= 0, only input `port` of that block sees it.
@@ -215,6 +219,7 @@ class Simulator final : private OdeSystem {
   std::vector<Context> contexts_;
   std::vector<OutputStep> continuous_steps_;  // execution order without discrete blocks
   std::vector<OutputStep> rhs_steps_;  // those of them that some derivative reads (see rhs())
+  std::vector<OutputStep> log_steps_;  // those the run's log reads (an output row's)
   std::optional<SparsityPattern> pattern_;
   std::vector<int> stateful_blocks_;              // blocks with continuous state
   std::vector<std::vector<int>> blocks_by_rate_;  // discrete blocks by sample time index
