@@ -4,23 +4,30 @@
 
 namespace flotilla::blocks {
 
-Sum::Sum(const std::string& signs, int width) {
+Sum::Sum(const std::string& signs, int width) : signs_(signs) {
   if (signs.empty())
     throw DiagramError("signs must have one '+' or '-' per input, e.g. \"+-\", got \"\"");
-  for (char c : signs) {
+  for (char c : signs)
     if (c != '+' && c != '-')
       throw DiagramError("signs must contain only '+' and '-', one per input, got \"" + signs +
                          "\"");
-    signs_.push_back(c == '+' ? 1.0 : -1.0);
-  }
   for (std::size_t i = 0; i < signs_.size(); ++i) declare_input("u" + std::to_string(i + 1), width);
   declare_output("y", width, true);
 }
 
+// A sign is exactly +-1, so y - u is y + (-1) u to the last bit.
 void Sum::outputs(const Context& ctx) const {
   VectorMap y = ctx.output(0);
-  y = signs_[0] * ctx.input(0);
-  for (std::size_t i = 1; i < signs_.size(); ++i) y += signs_[i] * ctx.input(static_cast<int>(i));
+  if (negative(0))
+    y = -ctx.input(0);
+  else
+    y = ctx.input(0);
+  for (std::size_t i = 1; i < signs_.size(); ++i) {
+    if (negative(i))
+      y -= ctx.input(static_cast<int>(i));
+    else
+      y += ctx.input(static_cast<int>(i));
+  }
 }
 
 // clang-format off

@@ -1,6 +1,5 @@
 #pragma once
 #include <string>
-#include <vector>
 
 #include "framework/engine/block.hpp"
 
@@ -14,7 +13,10 @@ class Sum final : public Block {
   void outputs(const Context& ctx) const override;
 
  private:
-  std::vector<double> signs_;
+  bool negative(std::size_t i) const { return signs_[i] == '-'; }
+  // The signs as given, "+-+": up to 15 of them are stored inside the string (its small
+  // buffer), so that the simulator's loop reads them from the block's own cache line.
+  std::string signs_;
 };
 
 }  // namespace flotilla::blocks

@@ -38,6 +38,7 @@
 // at the end of every integrator step and after every event and sample hit, with the
 // values there. It may write the block's modes and end the run, never its states.
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,20 +78,22 @@ class Block {
   Block(const Block&) = delete;
   Block& operator=(const Block&) = delete;
 
-  const std::vector<InputPort>& input_ports() const { return inputs_; }
-  const std::vector<OutputPort>& output_ports() const { return outputs_; }
-  int continuous_state_size() const { return continuous_states_; }
-  int discrete_state_size() const { return discrete_states_; }
-  const std::optional<SampleTime>& sample_time() const { return sample_time_; }
-  bool is_discrete() const { return sample_time_.has_value(); }
+  const std::vector<InputPort>& input_ports() const { return declared_->inputs; }
+  const std::vector<OutputPort>& output_ports() const { return declared_->outputs; }
+  int continuous_state_size() const { return declared_->continuous_states; }
+  int discrete_state_size() const { return declared_->discrete_states; }
+  const std::optional<SampleTime>& sample_time() const { return declared_->sample_time; }
+  bool is_discrete() const { return declared_->sample_time.has_value(); }
   // True when initial_conditions() reads the inputs (e.g. a filter that starts at its input).
-  bool initial_state_from_inputs() const { return initial_state_from_inputs_; }
-  StateCoupling state_coupling() const { return state_coupling_; }
-  const std::vector<ZeroCrossingSurface>& zero_crossing_surfaces() const { return surfaces_; }
-  int zero_crossing_count() const { return static_cast<int>(surfaces_.size()); }
-  int mode_size() const { return modes_; }
-  bool has_time_events() const { return time_events_; }
-  bool has_major_steps() const { return major_steps_; }
+  bool initial_state_from_inputs() const { return declared_->initial_state_from_inputs; }
+  StateCoupling state_coupling() const { return declared_->state_coupling; }
+  const std::vector<ZeroCrossingSurface>& zero_crossing_surfaces() const {
+    return declared_->surfaces;
+  }
+  int zero_crossing_count() const { return static_cast<int>(declared_->surfaces.size()); }
+  int mode_size() const { return declared_->modes; }
+  bool has_time_events() const { return declared_->time_events; }
+  bool has_major_steps() const { return declared_->major_steps; }
 
   // Checks what the constructor declared as a whole, which no single declaration can: a
   // block has continuous state or a sample time, not both. Throws DiagramError naming the
@@ -105,7 +108,7 @@ class Block {
   virtual void outputs(const Context& ctx) const;
   // Computes one output port; only called for blocks that declared outputs per port.
   virtual void output(const Context& ctx, int port) const;
-  bool outputs_per_port() const { return outputs_per_port_; }
+  bool outputs_per_port() const { return declared_->outputs_per_port; }
   virtual void derivatives(const Context& /*ctx*/, VectorMap /*xdot*/) const {}
   virtual void update(const Context& /*ctx*/, VectorMap /*xd_next*/) const {}
   // Default: all states start at zero. Inputs are valid here only for blocks that
@@ -137,31 +140,37 @@ class Block {
   int declare_output(std::string name, int width, bool direct_feedthrough);
   // The output reads exactly the inputs listed (by index; declare those inputs first).
   int declare_output(std::string name, int width, std::vector<int> feedthrough_inputs);
-  void declare_outputs_per_port() { outputs_per_port_ = true; }
-  void declare_continuous_state(int size) { continuous_states_ = size; }
+  void declare_outputs_per_port() { declared_->outputs_per_port = true; }
+  void declare_continuous_state(int size) { declared_->continuous_states = size; }
   void declare_discrete_state(int size, SampleTime sample_time);
-  void declare_initial_state_from_inputs() { initial_state_from_inputs_ = true; }
-  void declare_state_coupling(StateCoupling coupling) { state_coupling_ = coupling; }
+  void declare_initial_state_from_inputs() { declared_->initial_state_from_inputs = true; }
+  void declare_state_coupling(StateCoupling coupling) { declared_->state_coupling = coupling; }
   void declare_zero_crossings(std::vector<ZeroCrossingSurface> surfaces) {
-    surfaces_ = std::move(surfaces);
+    declared_->surfaces = std::move(surfaces);
   }
   void declare_modes(int count);
-  void declare_time_events() { time_events_ = true; }
-  void declare_major_steps() { major_steps_ = true; }
+  void declare_time_events() { declared_->time_events = true; }
+  void declare_major_steps() { declared_->major_steps = true; }
 
  private:
-  std::vector<InputPort> inputs_;
-  std::vector<OutputPort> outputs_;
-  int continuous_states_ = 0;
-  int discrete_states_ = 0;
-  std::optional<SampleTime> sample_time_;
-  bool initial_state_from_inputs_ = false;
-  StateCoupling state_coupling_ = StateCoupling::kDense;
-  bool outputs_per_port_ = false;
-  std::vector<ZeroCrossingSurface> surfaces_;
-  int modes_ = 0;
-  bool time_events_ = false;
-  bool major_steps_ = false;
+  // What the constructor declared. Kept apart from the Block, so that a block's own members
+  // follow its vtable pointer in the same cache line: the simulator's loops touch those, not
+  // these (a diagram of 10^5 small blocks does not fit in cache).
+  struct Declarations {
+    std::vector<InputPort> inputs;
+    std::vector<OutputPort> outputs;
+    int continuous_states = 0;
+    int discrete_states = 0;
+    std::optional<SampleTime> sample_time;
+    bool initial_state_from_inputs = false;
+    StateCoupling state_coupling = StateCoupling::kDense;
+    bool outputs_per_port = false;
+    std::vector<ZeroCrossingSurface> surfaces;
+    int modes = 0;
+    bool time_events = false;
+    bool major_steps = false;
+  };
+  std::unique_ptr<Declarations> declared_ = std::make_unique<Declarations>();
 };
 
 }  // namespace flotilla

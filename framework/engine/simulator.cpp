@@ -51,17 +51,24 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   blocks_by_rate_.resize(system_.sample_times().size());
   input_slices_.resize(blocks.size());
   output_slices_.resize(blocks.size());
+  std::size_t slice_count = 0;
+  for (const SystemBlock& sb : blocks)
+    slice_count += sb.input_offsets.size() + sb.output_offsets.size();
+  slices_.reserve(slice_count);  // the spans below point into it: no reallocation
   shared_.continuous_state = x_.data();
   shared_.discrete_state = xd_.data();
+  contexts_.reserve(blocks.size());
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const SystemBlock& sb = blocks[b];
     const Block& block = *sb.block;
+    const std::size_t first_input = slices_.size();
     for (std::size_t i = 0; i < sb.input_offsets.size(); ++i)
-      input_slices_[b].push_back(
-          {signals_.data() + sb.input_offsets[i], block.input_ports()[i].width});
+      slices_.push_back({signals_.data() + sb.input_offsets[i], block.input_ports()[i].width});
+    const std::size_t first_output = slices_.size();
     for (std::size_t i = 0; i < sb.output_offsets.size(); ++i)
-      output_slices_[b].push_back(
-          {signals_.data() + sb.output_offsets[i], block.output_ports()[i].width});
+      slices_.push_back({signals_.data() + sb.output_offsets[i], block.output_ports()[i].width});
+    input_slices_[b] = std::span<Slice>(slices_.data() + first_input, sb.input_offsets.size());
+    output_slices_[b] = std::span<Slice>(slices_.data() + first_output, sb.output_offsets.size());
     mode_offsets_.push_back(static_cast<int>(modes_.size()));
     modes_.resize(modes_.size() + static_cast<std::size_t>(block.mode_size()), 0.0);
     contexts_.emplace_back(&shared_, input_slices_[b], output_slices_[b], sb.state_offset,
@@ -73,10 +80,13 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   }
   shared_.modes = modes_.data();
   for (const OutputStep& step : system_.execution_order())
-    if (!blocks[step.block].block->is_discrete()) continuous_steps_.push_back(step);
+    if (!blocks[step.block].block->is_discrete()) continuous_order_.push_back(step);
   std::vector<char> with_state(blocks.size(), 0);
   for (int b : stateful_blocks_) with_state[b] = 1;
-  rhs_steps_ = steps_read_by(system_, continuous_steps_, with_state);
+  all_steps_ = calls(system_.execution_order());
+  continuous_steps_ = calls(continuous_order_);
+  rhs_steps_ = calls(steps_read_by(system_, continuous_order_, with_state));
+  derivatives_ = derivative_calls(system_, contexts_, stateful_blocks_);
   gather_state_options();
   gather_zero_crossings();
   gather_time_events_and_major_steps();
@@ -117,49 +127,47 @@ const SparsityPattern* Simulator::jacobian_pattern() {
   return &*pattern_;
 }
 
-void Simulator::compute_outputs(const std::vector<OutputStep>& steps, bool at_hit) {
-  const auto& blocks = system_.blocks();
+std::vector<StepCall> Simulator::calls(const std::vector<OutputStep>& steps) const {
+  return step_calls(system_, contexts_, steps);
+}
+
+void Simulator::compute_outputs(const std::vector<StepCall>& steps, bool at_hit) {
   const double t = shared_.time;
-  for (const OutputStep& step : steps) {
-    const SystemBlock& sb = blocks[step.block];
-    const Block& block = *sb.block;
-    if (block.is_discrete()) {
-      if (!(at_hit && hitting_[step.block])) continue;
+  for (const StepCall& step : steps) {
+    if (step.discrete) {
+      if (!(at_hit && hitting_[step.index])) continue;
       // A discrete block sees its own tick exactly, even when another rate's hit
       // within rounding of it was taken as the event time.
-      shared_.time = hit_times_[sb.sample_time_index];
+      shared_.time = hit_times_[step.rate];
     }
-    if (step.port < 0)
-      block.outputs(contexts_[step.block]);
-    else
-      block.output(contexts_[step.block], step.port);
+    step.run();
     shared_.time = t;
   }
 }
 
 // The outputs of `steps` at the current values, nothing skipped (the right-hand side's and
 // the root function's: allocates nothing).
-void Simulator::run_steps(const std::vector<OutputStep>& steps) {
-  const auto& blocks = system_.blocks();
-  for (const OutputStep& step : steps) {
-    const Block& block = *blocks[step.block].block;
-    if (step.port < 0)
-      block.outputs(contexts_[step.block]);
-    else
-      block.output(contexts_[step.block], step.port);
+void Simulator::run_steps(const std::vector<StepCall>& steps) {
+  // The block a few steps ahead is fetched early: blocks live wherever the loader allocated
+  // them, so the hardware cannot guess their addresses (a diagram of 10^5 blocks misses the
+  // cache on each one otherwise).
+  constexpr std::size_t kAhead = 8;
+  const std::size_t n = steps.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (i + kAhead < n) {
+      __builtin_prefetch(steps[i + kAhead].block);
+      __builtin_prefetch(steps[i + kAhead].context);
+    }
+    steps[i].run();
   }
 }
 
 int Simulator::rhs(double t, const double* x, double* xdot) {
   shared_.time = t;
   shared_.continuous_state = x;
-  const auto& blocks = system_.blocks();
   run_steps(rhs_steps_);
-  for (int b : stateful_blocks_) {
-    const SystemBlock& sb = blocks[b];
-    sb.block->derivatives(contexts_[b],
-                          VectorMap(xdot + sb.state_offset, sb.block->continuous_state_size()));
-  }
+  for (const DerivativeCall& d : derivatives_)
+    d.block->derivatives(*d.context, VectorMap(xdot + d.state_offset, d.state_size));
   const int n = system_.state_size();
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(xdot[i])) {
@@ -176,14 +184,14 @@ void Simulator::note_non_finite(double t, const double* xdot) {
   const auto& blocks = system_.blocks();
   non_finite_ = NonFiniteSource{};
   non_finite_.time = t;
-  for (const OutputStep& step : rhs_steps_) {
-    const auto& slices = output_slices_[static_cast<std::size_t>(step.block)];
+  for (const StepCall& step : rhs_steps_) {
+    const auto& slices = output_slices_[static_cast<std::size_t>(step.index)];
     const int first = step.port >= 0 ? step.port : 0;
     const int last = step.port >= 0 ? step.port + 1 : static_cast<int>(slices.size());
     for (int p = first; p < last; ++p)
       for (int k = 0; k < slices[p].size; ++k)
         if (!std::isfinite(slices[p].data[k])) {
-          non_finite_ = {step.block, p, k, slices[p].data[k], t};
+          non_finite_ = {step.index, p, k, slices[p].data[k], t};
           return;
         }
   }
@@ -288,10 +296,7 @@ void Simulator::event(RunState& run, bool outputs_ready, bool major) {
     // A row alone (no hit, no major step, not the end) needs only the logged columns' steps;
     // the others are computed where they are used (the right-hand side, hits, major steps).
     const bool row_only = !any_hit && !major && !same_time(run.t, settings_.final_time);
-    compute_outputs(any_hit    ? system_.execution_order()
-                    : row_only ? log_steps_
-                               : continuous_steps_,
-                    any_hit);
+    compute_outputs(any_hit ? all_steps_ : row_only ? log_steps_ : continuous_steps_, any_hit);
   }
   if (major || any_hit) major_step(run, true);
   if (log_now) {
@@ -367,7 +372,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
   const double tf = settings_.final_time;
   begin_log(columns, sink);
   // An output row between hits and major steps computes only what the columns read.
-  log_steps_ = steps_for_columns(system_, continuous_steps_, columns);
+  log_steps_ = calls(steps_for_columns(system_, continuous_order_, columns));
   RunState run{columns, sink, result, make_integrator(settings_, *this, system_.state_size()),
                first_ticks()};
   run.t = settings_.start_time;

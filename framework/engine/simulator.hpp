@@ -39,6 +39,7 @@
 #include "framework/engine/run_stats.hpp"
 #include "framework/engine/signal_sink.hpp"
 #include "framework/engine/solver_settings.hpp"
+#include "framework/engine/step_calls.hpp"
 #include "framework/engine/system.hpp"
 
 namespace flotilla {
@@ -159,8 +160,9 @@ class Simulator final : private OdeSystem {
 
  private:
   int rhs(double t, const double* x, double* xdot) override;
-  void compute_outputs(const std::vector<OutputStep>& steps, bool at_hit);
-  void run_steps(const std::vector<OutputStep>& steps);
+  void compute_outputs(const std::vector<StepCall>& steps, bool at_hit);
+  void run_steps(const std::vector<StepCall>& steps);
+  std::vector<StepCall> calls(const std::vector<OutputStep>& steps) const;
   void initialize();
   void gather_state_options();
   void note_non_finite(double t, const double* xdot);
@@ -214,12 +216,18 @@ class Simulator final : private OdeSystem {
   std::vector<double> xd_;
   std::vector<double> xd_next_;
   std::vector<double> row_;
-  std::vector<std::vector<Slice>> input_slices_;
-  std::vector<std::vector<Slice>> output_slices_;
+  std::vector<Slice> slices_;  // every block's input then output slices, in block order
+  std::vector<std::span<Slice>> input_slices_;   // per block, into slices_
+  std::vector<std::span<Slice>> output_slices_;  // per block, into slices_
   std::vector<Context> contexts_;
-  std::vector<OutputStep> continuous_steps_;  // execution order without discrete blocks
-  std::vector<OutputStep> rhs_steps_;  // those of them that some derivative reads (see rhs())
-  std::vector<OutputStep> log_steps_;  // those the run's log reads (an output row's)
+  std::vector<OutputStep> continuous_order_;  // execution order without discrete blocks
+  // The loops' calls (step_calls.hpp): the whole execution order, continuous_order_, the
+  // steps some derivative reads (see rhs()), those the run's log reads (an output row's).
+  std::vector<StepCall> all_steps_;
+  std::vector<StepCall> continuous_steps_;
+  std::vector<StepCall> rhs_steps_;
+  std::vector<StepCall> log_steps_;
+  std::vector<DerivativeCall> derivatives_;  // of the stateful blocks, in block order
   std::optional<SparsityPattern> pattern_;
   std::vector<int> stateful_blocks_;              // blocks with continuous state
   std::vector<std::vector<int>> blocks_by_rate_;  // discrete blocks by sample time index
@@ -234,7 +242,7 @@ class Simulator final : private OdeSystem {
   std::vector<int> crossing_offsets_;             // per block: its first located surface in g
   std::vector<int> crossing_directions_;          // per located surface, CVODE's convention
   std::vector<int> crossing_blocks_;              // blocks with located surfaces, in order
-  std::vector<OutputStep> crossing_steps_;        // the outputs the located surfaces read
+  std::vector<StepCall> crossing_steps_;          // the outputs the located surfaces read
   std::vector<Crossing> crossings_;               // the crossings of one block at an event
   std::vector<int> found_;                        // one block's watched crossings at a step
   std::vector<int> watched_blocks_;               // blocks whose surfaces are only watched

@@ -28,14 +28,7 @@ void Simulator::set_operating_point(double t, std::span<const double> x, std::sp
   std::copy(modes.begin(), modes.end(), modes_.begin());
   shared_.time = t;
   shared_.continuous_state = x_.data();
-  const auto& blocks = system_.blocks();
-  for (const OutputStep& step : system_.execution_order()) {
-    const Block& block = *blocks[step.block].block;
-    if (step.port < 0)
-      block.outputs(contexts_[step.block]);
-    else
-      block.output(contexts_[step.block], step.port);
-  }
+  run_steps(all_steps_);
 }
 
 void Simulator::set_input_points(const std::vector<InputPoint>& points) {
@@ -101,22 +94,15 @@ int Simulator::evaluate_point(double t, const double* x, const double* u, double
   const bool perturbed = !perturbed_inputs_.empty();
   shared_.time = t;
   shared_.continuous_state = x;
-  const auto& blocks = system_.blocks();
-  for (const OutputStep& step : continuous_steps_) {
-    if (perturbed) refresh_perturbed_inputs(step.block, u);
-    const Block& block = *blocks[step.block].block;
-    if (step.port < 0)
-      block.outputs(contexts_[step.block]);
-    else
-      block.output(contexts_[step.block], step.port);
+  for (const StepCall& step : continuous_steps_) {
+    if (perturbed) refresh_perturbed_inputs(step.index, u);
+    step.run();
   }
   int status = 0;
   if (xdot != nullptr) {
-    for (int b : stateful_blocks_) {
-      if (perturbed) refresh_perturbed_inputs(b, u);
-      const SystemBlock& sb = blocks[b];
-      sb.block->derivatives(contexts_[b],
-                            VectorMap(xdot + sb.state_offset, sb.block->continuous_state_size()));
+    for (const DerivativeCall& d : derivatives_) {
+      if (perturbed) refresh_perturbed_inputs(d.index, u);
+      d.block->derivatives(*d.context, VectorMap(xdot + d.state_offset, d.state_size));
     }
     const int n = system_.state_size();
     status = std::all_of(xdot, xdot + n, [](double v) { return std::isfinite(v); }) ? 0 : 1;

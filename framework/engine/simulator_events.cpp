@@ -100,7 +100,7 @@ void Simulator::gather_zero_crossings() {
   found_.assign(widest, 0);
   watched_before_ = watched_now_;
   consecutive_.assign(blocks.size(), {-std::numeric_limits<double>::infinity(), 0});
-  crossing_steps_ = steps_read_by(system_, continuous_steps_, located);
+  crossing_steps_ = calls(steps_read_by(system_, continuous_order_, located));
   crossing_blocks_ = in_execution_order(located);
   watched_blocks_ = in_execution_order(watched);
 }

@@ -88,6 +88,18 @@ TEST(Sum, LeadingMinus) {
   EXPECT_EQ(h.output(0)[0], -3.5);
 }
 
+// Twenty inputs (more signs than the string holds inline): u_i = i, signs alternating from
+// '+', so y = 1 - 2 + 3 - ... - 20 = -10.
+TEST(Sum, ManyInputs) {
+  std::string signs;
+  for (int i = 0; i < 20; ++i) signs += i % 2 == 0 ? '+' : '-';
+  blocks::Sum block(signs, 1);
+  ASSERT_EQ(block.input_ports().size(), 20u);
+  BlockHarness h(block);
+  for (int i = 0; i < 20; ++i) h.set_input(i, Eigen::VectorXd::Constant(1, i + 1.0));
+  EXPECT_EQ(h.output(0)[0], -10.0);
+}
+
 TEST(Sum, RejectsBadSigns) {
   EXPECT_DIAGRAM_ERROR(blocks::Sum s("", 1), "signs must have one '+' or '-' per input");
   EXPECT_DIAGRAM_ERROR(blocks::Sum s("+*", 1),

@@ -1,0 +1,47 @@
+#pragma once
+// The simulator's loops as flat arrays: each entry holds what one call touches (the block,
+// its context, the port), so a loop over them does not go through the System's block table.
+// A diagram of 10^5 blocks does not fit in cache: every pointer chased per block is a miss.
+#include <span>
+#include <vector>
+
+#include "framework/engine/block.hpp"
+#include "framework/engine/system.hpp"
+
+namespace flotilla {
+
+// One output computation: block->outputs(*context), or block->output(*context, port).
+struct StepCall {
+  const Block* block = nullptr;
+  const Context* context = nullptr;
+  int port = -1;  // -1: all of the block's outputs
+  int index = 0;  // the block's index in the System
+  int rate = -1;  // its sample time index; -1 if it is continuous
+  bool discrete = false;
+
+  void run() const {
+    if (port < 0)
+      block->outputs(*context);
+    else
+      block->output(*context, port);
+  }
+};
+
+// One block's state derivatives, into xdot[state_offset, state_offset + state_size).
+struct DerivativeCall {
+  const Block* block = nullptr;
+  const Context* context = nullptr;
+  int state_offset = 0;
+  int state_size = 0;
+  int index = 0;  // the block's index in the System
+};
+
+// `steps` as calls; contexts[b] is block b's.
+std::vector<StepCall> step_calls(const System& system, std::span<const Context> contexts,
+                                 const std::vector<OutputStep>& steps);
+// The derivatives of `blocks` (indices), in that order.
+std::vector<DerivativeCall> derivative_calls(const System& system,
+                                             std::span<const Context> contexts,
+                                             const std::vector<int>& blocks);
+
+}  // namespace flotilla
