@@ -57,8 +57,16 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   slices_.reserve(slice_count);  // the spans below point into it: no reallocation
   shared_.continuous_state = x_.data();
   shared_.discrete_state = xd_.data();
-  contexts_.reserve(blocks.size());
+  // Slices and contexts in execution order (each block where its first output is computed),
+  // the order in which the loops read them.
+  const std::vector<int> layout = in_execution_order(std::vector<char>(blocks.size(), 1));
+  context_storage_.reserve(blocks.size());  // contexts_ points into it: no reallocation
+  contexts_.assign(blocks.size(), nullptr);
   for (std::size_t b = 0; b < blocks.size(); ++b) {
+    mode_offsets_.push_back(static_cast<int>(modes_.size()));
+    modes_.resize(modes_.size() + static_cast<std::size_t>(blocks[b].block->mode_size()), 0.0);
+  }
+  for (int b : layout) {
     const SystemBlock& sb = blocks[b];
     const Block& block = *sb.block;
     const std::size_t first_input = slices_.size();
@@ -69,12 +77,14 @@ Simulator::Simulator(const System& system, SolverSettings settings)
       slices_.push_back({signals_.data() + sb.output_offsets[i], block.output_ports()[i].width});
     input_slices_[b] = std::span<Slice>(slices_.data() + first_input, sb.input_offsets.size());
     output_slices_[b] = std::span<Slice>(slices_.data() + first_output, sb.output_offsets.size());
-    mode_offsets_.push_back(static_cast<int>(modes_.size()));
-    modes_.resize(modes_.size() + static_cast<std::size_t>(block.mode_size()), 0.0);
-    contexts_.emplace_back(&shared_, input_slices_[b], output_slices_[b], sb.state_offset,
-                           block.continuous_state_size(), sb.discrete_offset,
-                           block.discrete_state_size(), mode_offsets_.back(), block.mode_size());
-    if (block.continuous_state_size() > 0) stateful_blocks_.push_back(static_cast<int>(b));
+    contexts_[b] = &context_storage_.emplace_back(&shared_, input_slices_[b], output_slices_[b],
+                                                  sb.state_offset, block.continuous_state_size(),
+                                                  sb.discrete_offset, block.discrete_state_size(),
+                                                  mode_offsets_[b], block.mode_size());
+  }
+  for (std::size_t b = 0; b < blocks.size(); ++b) {
+    const SystemBlock& sb = blocks[b];
+    if (sb.block->continuous_state_size() > 0) stateful_blocks_.push_back(static_cast<int>(b));
     if (sb.sample_time_index >= 0)
       blocks_by_rate_[sb.sample_time_index].push_back(static_cast<int>(b));
   }
@@ -218,18 +228,17 @@ void Simulator::initialize() {
     const SystemBlock& sb = blocks[b];
     const Block& block = *sb.block;
     block.initial_conditions(
-        contexts_[b], VectorMap(x_.data() + sb.state_offset, block.continuous_state_size()),
+        context(b), VectorMap(x_.data() + sb.state_offset, block.continuous_state_size()),
         VectorMap(xd_.data() + sb.discrete_offset, block.discrete_state_size()));
-    block.initial_modes(contexts_[b],
-                        VectorMap(modes_.data() + mode_offsets_[b], block.mode_size()));
+    block.initial_modes(context(b), VectorMap(modes_.data() + mode_offsets_[b], block.mode_size()));
   };
   for (const OutputStep& step : system_.initialization_order()) {
     init_block(step.block);
     const Block& block = *blocks[step.block].block;
     if (step.port < 0)
-      block.outputs(contexts_[step.block]);
+      block.outputs(context(step.block));
     else
-      block.output(contexts_[step.block], step.port);
+      block.output(context(step.block), step.port);
   }
   for (std::size_t b = 0; b < blocks.size(); ++b) init_block(static_cast<int>(b));
   for (double v : x_)
@@ -320,7 +329,7 @@ void Simulator::discrete_updates(RunState& run) {
     for (int b : blocks_by_rate_[s]) {
       const SystemBlock& sb = blocks[b];
       const int n = sb.block->discrete_state_size();
-      sb.block->update(contexts_[b], VectorMap(xd_next_.data() + sb.discrete_offset, n));
+      sb.block->update(context(b), VectorMap(xd_next_.data() + sb.discrete_offset, n));
     }
     ++run.next_k[s];
   }

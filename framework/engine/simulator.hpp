@@ -219,7 +219,9 @@ class Simulator final : private OdeSystem {
   std::vector<Slice> slices_;  // every block's input then output slices, in block order
   std::vector<std::span<Slice>> input_slices_;   // per block, into slices_
   std::vector<std::span<Slice>> output_slices_;  // per block, into slices_
-  std::vector<Context> contexts_;
+  std::vector<Context> context_storage_;         // in execution order (see the constructor)
+  std::vector<const Context*> contexts_;         // per block, into context_storage_
+  const Context& context(int b) const { return *contexts_[static_cast<std::size_t>(b)]; }
   std::vector<OutputStep> continuous_order_;  // execution order without discrete blocks
   // The loops' calls (step_calls.hpp): the whole execution order, continuous_order_, the
   // steps some derivative reads (see rhs()), those the run's log reads (an output row's).

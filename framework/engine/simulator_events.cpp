@@ -139,7 +139,7 @@ int Simulator::zero_crossings(double t, const double* x, double* g) {
   run_steps(crossing_steps_);
   for (int b : crossing_blocks_) {
     const Block& block = *blocks[b].block;
-    block.zero_crossings(contexts_[b],
+    block.zero_crossings(context(b),
                          std::span<double>(g + crossing_offsets_[b],
                                            static_cast<std::size_t>(block.zero_crossing_count())));
   }
@@ -171,7 +171,7 @@ bool Simulator::handle_crossings(RunState& run, int b, std::span<const int> sign
   shared_.modes = modes_at_event.data();
   EventContext event(crossings_, x_.data() + sb.state_offset, block.continuous_state_size(),
                      modes_.data() + mode_offsets_[b], block.mode_size());
-  block.on_zero_crossing(contexts_[b], event);
+  block.on_zero_crossing(context(b), event);
   shared_.continuous_state = x_.data();
   shared_.modes = modes_.data();
   ++run.result.stats.events;
@@ -234,7 +234,7 @@ void Simulator::time_events(RunState& run) {
     const int b = time_event_blocks_[i];
     const SystemBlock& sb = system_.blocks()[b];
     EventContext event({}, nullptr, 0, modes_.data() + mode_offsets_[b], sb.block->mode_size());
-    sb.block->on_time_event(contexts_[b], event);
+    sb.block->on_time_event(context(b), event);
     ++run.result.stats.time_events;
     note_stop(run, sb, event);
     run.changed = true;
@@ -247,7 +247,7 @@ void Simulator::schedule_time_events(double t) {
   shared_.time = t;
   for (std::size_t i = 0; i < time_event_blocks_.size(); ++i) {
     const int b = time_event_blocks_[i];
-    const double next = system_.blocks()[b].block->next_time_event(contexts_[b]);
+    const double next = system_.blocks()[b].block->next_time_event(context(b));
     if (!(next > t) || (std::isfinite(next) && same_event_time(next, t)))
       throw Error("block '" + system_.blocks()[b].name + "' gave its next time event at t = " +
                   format_number(next) + ", not after t = " + format_number(t));
@@ -277,7 +277,7 @@ void Simulator::major_step(RunState& run, bool after_event) {
     EventContext event({}, nullptr, 0, modes_.data() + mode_offsets_[b], sb.block->mode_size(),
                        after_event);
     try {
-      sb.block->major_step(contexts_[b], event);
+      sb.block->major_step(context(b), event);
     } catch (const SolverError& e) {  // a block that ends the run as a failure (FromFile)
       throw SolverError("block '" + sb.name + "' failed the run: " + e.what(), e.time());
     }
@@ -296,7 +296,7 @@ void Simulator::evaluate_watched(std::vector<double>& g) {
   const auto& blocks = system_.blocks();
   for (int b : watched_blocks_) {
     const Block& block = *blocks[b].block;
-    block.zero_crossings(contexts_[b],
+    block.zero_crossings(context(b),
                          std::span<double>(g.data() + watched_offsets_[b],
                                            static_cast<std::size_t>(block.zero_crossing_count())));
   }
@@ -308,7 +308,7 @@ bool Simulator::watch_surfaces(RunState& run) {
   const auto& blocks = system_.blocks();
   for (int b : watched_blocks_) {
     const Block& block = *blocks[b].block;
-    block.zero_crossings(contexts_[b],
+    block.zero_crossings(context(b),
                          std::span<double>(watched_now_.data() + watched_offsets_[b],
                                            static_cast<std::size_t>(block.zero_crossing_count())));
   }

@@ -37,11 +37,11 @@ struct DerivativeCall {
 };
 
 // `steps` as calls; contexts[b] is block b's.
-std::vector<StepCall> step_calls(const System& system, std::span<const Context> contexts,
+std::vector<StepCall> step_calls(const System& system, std::span<const Context* const> contexts,
                                  const std::vector<OutputStep>& steps);
 // The derivatives of `blocks` (indices), in that order.
 std::vector<DerivativeCall> derivative_calls(const System& system,
-                                             std::span<const Context> contexts,
+                                             std::span<const Context* const> contexts,
                                              const std::vector<int>& blocks);
 
 }  // namespace flotilla
