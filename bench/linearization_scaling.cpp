@@ -32,16 +32,13 @@ struct LinearizationRow {
 }  // namespace
 
 bool measure_linearization(const LinearizationScalingOptions& options, std::ostream& out) {
-  namespace fs = std::filesystem;
-  const fs::path directory = options.work_directory.empty()
-                                 ? fs::temp_directory_path() / "flotilla_bench_linearization"
-                                 : fs::path(options.work_directory);
-  fs::create_directories(directory);
+  const std::filesystem::path directory =
+      work_directory(options.work_directory, "flotilla_bench_linearization");
   std::vector<LinearizationRow> rows;
   for (int n : options.vessels) {
     generators::FormationSpec spec;
     spec.vessels = n;
-    const fs::path file = directory / ("formation_" + std::to_string(n) + ".json");
+    const std::filesystem::path file = directory / ("formation_" + std::to_string(n) + ".json");
     generators::write_formation(spec, options.vessel_subsystem, file);
     const LoadedDiagram diagram = load_diagram(file.string());
     Simulator sim(diagram.system, diagram.solver);

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "bench/baseline_comparison.hpp"
+#include "bench/chain_scaling.hpp"
 #include "bench/fcn_comparison.hpp"
 #include "bench/linearization_scaling.hpp"
 #include "bench/plugin_comparison.hpp"
@@ -29,6 +30,8 @@ int main(int argc, char** argv) {
   bool skip_plugin = false;
   flotilla::bench::LinearizationScalingOptions linearization;
   bool skip_linearization = false;
+  flotilla::bench::ChainScalingOptions chain;
+  bool skip_chain = false;
   app.add_option("--repeats", comparison.repeats, "runs of the diagram and of the baseline each")
       ->check(CLI::PositiveNumber);
   app.add_option("--t-final", comparison.t_final, "horizon of the five-vessel runs [s]")
@@ -60,6 +63,10 @@ int main(int argc, char** argv) {
                  "formation sizes of the linearization runs")
       ->delimiter(',');
   app.add_flag("--skip-linearization", skip_linearization, "no linearization of formations");
+  app.add_option("--masses", chain.masses, "mass chain sizes (flotilla chain)")->delimiter(',');
+  app.add_option("--chain-repeats", chain.repeats, "runs per mass chain (the fastest counts)")
+      ->check(CLI::PositiveNumber);
+  app.add_flag("--skip-chain", skip_chain, "no mass chains");
   CLI11_PARSE(app, argc, argv);
   try {
     bool ok = true;
@@ -73,6 +80,8 @@ int main(int argc, char** argv) {
     if (!skip_linearization) std::cout << "\n";
     if (!skip_linearization)
       ok = flotilla::bench::measure_linearization(linearization, std::cout) && ok;
+    if (!skip_chain) std::cout << "\n";
+    if (!skip_chain) ok = flotilla::bench::measure_chain_scaling(chain, std::cout) && ok;
     return ok ? 0 : 2;
   } catch (const flotilla::Error& e) {
     std::cerr << "flotilla_bench: error: " << e.what() << "\n";

@@ -26,11 +26,8 @@ struct ScalingRow {
 }  // namespace
 
 bool measure_scaling(const ScalingOptions& options, std::ostream& out) {
-  namespace fs = std::filesystem;
-  const fs::path directory = options.work_directory.empty()
-                                 ? fs::temp_directory_path() / "flotilla_bench_scaling"
-                                 : fs::path(options.work_directory);
-  fs::create_directories(directory);
+  const std::filesystem::path directory =
+      work_directory(options.work_directory, "flotilla_bench_scaling");
   std::vector<ScalingRow> rows;
   for (int n : options.vessels) {
     ScalingRow r;
@@ -41,7 +38,7 @@ bool measure_scaling(const ScalingOptions& options, std::ostream& out) {
     spec.topology = generators::parse_topology(options.topology);
     spec.t_final = options.t_final;
     spec.linear_solver = options.linear_solver;
-    const fs::path file = directory / ("formation_" + std::to_string(n) + ".json");
+    const std::filesystem::path file = directory / ("formation_" + std::to_string(n) + ".json");
     generators::write_formation(spec, options.vessel_subsystem, file);
     const LoadedDiagram diagram = load_diagram(file.string());
     r.build_seconds = seconds_since(start);

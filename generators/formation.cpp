@@ -1,14 +1,11 @@
 #include "generators/formation.hpp"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
-#include <sstream>
 #include <system_error>
 #include <vector>
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/format.hpp"
+#include "generators/diagram_file.hpp"
 #include "generators/formation_log.hpp"
 #include "generators/formation_names.hpp"
 
@@ -158,13 +155,6 @@ std::string diagram_name(const FormationSpec& spec) {
          std::to_string(spec.vessels);
 }
 
-// The vessel subsystem's path as a file in `directory` refers to it.
-std::string relative_reference(const fs::path& target, const fs::path& directory) {
-  const fs::path from = fs::absolute(directory.empty() ? fs::path(".") : directory);
-  const fs::path relative = fs::relative(fs::absolute(target), from);
-  return (relative.empty() ? fs::absolute(target) : relative).generic_string();
-}
-
 }  // namespace
 
 // ---------------------------------------------------------------------------------------
@@ -187,37 +177,6 @@ Json formation_diagram(const FormationSpec& spec) {
   return d;
 }
 
-std::string format_diagram(const Json& diagram) {
-  std::ostringstream out;
-  out << "{";
-  const char* separator = "\n";
-  for (const auto& [key, value] : diagram.items()) {
-    out << separator << "  " << Json(key).dump() << ": ";
-    separator = ",\n";
-    if (value.is_array() && !value.empty()) {
-      out << "[";
-      const char* item_separator = "\n";
-      for (const Json& item : value) {
-        out << item_separator << "    " << item.dump();
-        item_separator = ",\n";
-      }
-      out << "\n  ]";
-    } else if (value.is_object() && !value.empty()) {
-      out << "{";
-      const char* item_separator = "\n";
-      for (const auto& [name, item] : value.items()) {
-        out << item_separator << "    " << Json(name).dump() << ": " << item.dump();
-        item_separator = ",\n";
-      }
-      out << "\n  }";
-    } else {
-      out << value.dump();
-    }
-  }
-  out << "\n}\n";
-  return out.str();
-}
-
 void write_formation(const FormationSpec& spec, const fs::path& vessel_json, const fs::path& file) {
   std::error_code ec;
   if (!fs::is_regular_file(vessel_json, ec))
@@ -225,17 +184,7 @@ void write_formation(const FormationSpec& spec, const fs::path& vessel_json, con
                        "' does not exist");
   FormationSpec located = spec;
   located.vessel_subsystem = relative_reference(vessel_json, file.parent_path());
-  const std::string text = format_diagram(formation_diagram(located));
-  if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
-  errno = 0;
-  std::ofstream out(file, std::ios::binary);
-  out << text;
-  out.close();
-  if (!out) {
-    const int error = errno;
-    throw Error("formation: cannot write '" + file.string() + "'" +
-                (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
-  }
+  write_diagram_text(format_diagram(formation_diagram(located)), file, "formation");
 }
 
 }  // namespace flotilla::generators

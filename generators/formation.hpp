@@ -11,6 +11,7 @@
 #include <string>
 
 #include "framework/engine/params.hpp"
+#include "generators/diagram_file.hpp"
 #include "generators/formation_graph.hpp"
 #include "generators/formation_spec.hpp"
 
@@ -24,8 +25,5 @@ Json formation_diagram(const FormationSpec& spec);
 // Throws DiagramError if vessel_json does not exist, Error if the file cannot be written.
 void write_formation(const FormationSpec& spec, const std::filesystem::path& vessel_json,
                      const std::filesystem::path& file);
-
-// The diagram as text: one line per block, connection, parameter, log column, metric.
-std::string format_diagram(const Json& diagram);
 
 }  // namespace flotilla::generators

@@ -1,4 +1,5 @@
-// flotilla: run, check, list and draw block diagrams, write formation diagrams, run sweeps.
+// flotilla: run, check, list and draw block diagrams, write formation and mass chain diagrams,
+// run sweeps.
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <cerrno>
@@ -10,6 +11,7 @@
 #include <memory>
 #include <new>
 
+#include "apps/flotilla/chain_command.hpp"
 #include "apps/flotilla/interrupts.hpp"
 #include "apps/flotilla/linearize_command.hpp"
 #include "apps/flotilla/options.hpp"
@@ -278,6 +280,13 @@ int flotilla_main(int argc, char** argv) {
       "formation", "write a formation diagram of N vessels (docs/formations.md)");
   formation_options.add_to(*formation);
 
+  flotilla::cli::ChainOptions chain_options;
+  auto* chain =
+      app.add_subcommand("chain",
+                         "write a chain of N masses from small blocks, for measuring the engine "
+                         "(docs/performance.md)");
+  chain_options.add_to(*chain);
+
   flotilla::cli::SweepOptions sweep_options;
   auto* sweep = app.add_subcommand(
       "sweep",
@@ -344,6 +353,7 @@ int flotilla_main(int argc, char** argv) {
     if (*trim) return flotilla::cli::trim_command(trim_options);
     if (*report) return flotilla::cli::report_command(report_options);
     if (*formation) return formation_command(formation_options);
+    if (*chain) return flotilla::cli::chain_command(chain_options);
     if (*sweep) return flotilla::cli::sweep_command(sweep_options);
     if (*graph) {
       if (!dot_path.empty()) flotilla::check_output_file(dot_path, "-o");

@@ -1,0 +1,39 @@
+#pragma once
+// The mass chain (docs/performance.md): N masses between two walls, neighbours joined by a
+// spring k and a damper c, F = sin t on the first mass, each mass an instance of
+// diagrams/examples/subsystems/chain_mass.json (12 primitive blocks: Sums, Gains and two
+// Integrators). A diagram of many small blocks, for measuring how the engine's cost grows
+// with the number of blocks; `flotilla chain` writes it. For mass i,
+//   m x_i'' = k (x_{i-1} - x_i) + k (x_{i+1} - x_i) + c (v_{i-1} - v_i) + c (v_{i+1} - v_i)
+//             + F_i,   x_0 = x_{N+1} = 0 (the walls),   F_1 = sin t, F_i = 0 otherwise.
+#include <filesystem>
+#include <string>
+
+#include "framework/engine/params.hpp"
+
+namespace flotilla::generators {
+
+struct MassChainSpec {
+  int masses = 0;
+  double mass = 1.0;
+  double stiffness = 10.0;
+  double damping = 1.0;
+  double t_final = 20.0;
+  std::string linear_solver = "klu";
+  std::string mass_subsystem = "subsystems/chain_mass.json";  // as the file refers to it
+};
+
+// The largest chain written: 1.2 million blocks.
+inline constexpr int kMaxChainMasses = 100000;
+
+// The diagram; logs x and v of the first and of the last mass. Throws DiagramError for a
+// bad spec (the message names the field and its value).
+Json mass_chain_diagram(const MassChainSpec& spec);
+
+// Writes mass_chain_diagram(spec) to `file`, referring to `mass_json` relative to the
+// file's directory. Throws DiagramError if mass_json is not a file, Error if the file
+// cannot be written.
+void write_mass_chain(const MassChainSpec& spec, const std::filesystem::path& mass_json,
+                      const std::filesystem::path& file);
+
+}  // namespace flotilla::generators
