@@ -15,13 +15,12 @@ Sum::Sum(const std::string& signs, int width) : signs_(signs) {
   declare_output("y", width, true);
 }
 
-// A sign is exactly +-1, so y - u is y + (-1) u to the last bit.
+// A sign is exactly +-1, so y - u is y + (-1) u to the last bit (a NaN too: the sum keeps
+// the NaN operand). The first term keeps the product, which keeps a NaN's sign where the
+// negation would flip it.
 void Sum::outputs(const Context& ctx) const {
   VectorMap y = ctx.output(0);
-  if (negative(0))
-    y = -ctx.input(0);
-  else
-    y = ctx.input(0);
+  y = (negative(0) ? -1.0 : 1.0) * ctx.input(0);
   for (std::size_t i = 1; i < signs_.size(); ++i) {
     if (negative(i))
       y -= ctx.input(static_cast<int>(i));

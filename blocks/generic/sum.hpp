@@ -14,8 +14,9 @@ class Sum final : public Block {
 
  private:
   bool negative(std::size_t i) const { return signs_[i] == '-'; }
-  // The signs as given, "+-+": up to 15 of them are stored inside the string (its small
-  // buffer), so that the simulator's loop reads them from the block's own cache line.
+  // The signs as given, "+-+": a short string is stored inside the object (libstdc++
+  // holds up to 15 characters), so that the simulator's loop reads them from the block's
+  // own cache line.
   std::string signs_;
 };
 

@@ -23,7 +23,8 @@
 // The right-hand side runs the sorted outputs of the continuous blocks that some state
 // derivative reads (directly or through other outputs), then the derivatives, through
 // precomputed contexts: no allocation, no look-up by name. Outputs that feed only logs,
-// sinks or discrete blocks are computed at output times and sample hits.
+// sinks or discrete blocks are computed at sample hits, major steps and the final time,
+// and at an output time only if a logged column reads them (steps_for_columns).
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -103,6 +104,9 @@ struct InputPoint {
 class Simulator final : private OdeSystem {
  public:
   Simulator(const System& system, SolverSettings settings);
+  // Its contexts point into its own buffers: neither copied nor moved.
+  Simulator(const Simulator&) = delete;
+  Simulator& operator=(const Simulator&) = delete;
 
   // Runs from settings.start_time to settings.final_time, logging `columns` into `sink`.
   // A solver failure does not throw: it is reported in the result, after the rows
@@ -152,7 +156,8 @@ class Simulator final : private OdeSystem {
   }
 
   const SolverSettings& settings() const { return settings_; }
-  // The values after the run (or the failure): for tests.
+  // The values after the run (or the failure): for tests. After a run that ended at an
+  // output row alone (interrupted), only the logged signals are of that time.
   const std::vector<double>& signals() const { return signals_; }
   const std::vector<double>& state() const { return x_; }
   const std::vector<double>& discrete_state() const { return xd_; }
@@ -216,7 +221,7 @@ class Simulator final : private OdeSystem {
   std::vector<double> xd_;
   std::vector<double> xd_next_;
   std::vector<double> row_;
-  std::vector<Slice> slices_;  // every block's input then output slices, in block order
+  std::vector<Slice> slices_;  // every block's input then output slices, in execution order
   std::vector<std::span<Slice>> input_slices_;   // per block, into slices_
   std::vector<std::span<Slice>> output_slices_;  // per block, into slices_
   std::vector<Context> context_storage_;         // in execution order (see the constructor)

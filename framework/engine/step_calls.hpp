@@ -11,6 +11,8 @@
 namespace flotilla {
 
 // One output computation: block->outputs(*context), or block->output(*context, port).
+// It holds the System's Block: a System whose blocks are replaced (take_blocks_from, in a
+// sweep) needs a new Simulator.
 struct StepCall {
   const Block* block = nullptr;
   const Context* context = nullptr;
