@@ -47,7 +47,8 @@ int main(int argc, char** argv) {
   app.add_option("--linear-solver", scaling.linear_solver,
                  "linear solver of the scaling runs: auto, dense, klu, krylov");
   app.add_option("--topology", scaling.topology, "graph of the scaling runs: tree, chain, ring");
-  app.add_option("--work-dir", scaling.work_directory, "where the generated diagrams go");
+  app.add_option("--work-dir", scaling.work_directory,
+                 "where the generated diagrams go (formations and mass chains)");
   app.add_flag("--skip-comparison", skip_comparison, "only the scaling runs");
   app.add_flag("--skip-scaling", skip_scaling, "only the diagram against the baseline");
   app.add_flag("--skip-fcn", skip_fcn, "no Fcn block against primitive blocks");
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
       ->check(CLI::PositiveNumber);
   app.add_flag("--skip-chain", skip_chain, "no mass chains");
   CLI11_PARSE(app, argc, argv);
+  chain.work_directory = scaling.work_directory;
   try {
     bool ok = true;
     if (!skip_comparison) ok = flotilla::bench::compare_with_baseline(comparison, std::cout) && ok;

@@ -48,17 +48,47 @@ std::string format_diagram(const Json& diagram) {
   return out.str();
 }
 
-void write_diagram_text(const std::string& text, const fs::path& file, const std::string& who) {
-  std::error_code ec;
-  if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
+namespace {
+
+// Writes `text` to `path` in place; throws Error naming `who` and `file` if it fails.
+void write_text(const std::string& text, const fs::path& path, const fs::path& file,
+                const std::string& who) {
   errno = 0;
-  std::ofstream out(file, std::ios::binary);
+  std::ofstream out(path, std::ios::binary);
   out << text;
   out.close();
   if (!out) {
     const int error = errno;
     throw Error(who + ": cannot write '" + file.string() + "'" +
                 (error != 0 ? ": " + std::string(std::strerror(error)) : std::string()));
+  }
+}
+
+}  // namespace
+
+void write_diagram_text(const std::string& text, const fs::path& file, const std::string& who) {
+  std::error_code ec;
+  if (!file.parent_path().empty()) fs::create_directories(file.parent_path(), ec);
+  // A device (--out /dev/stdout) is written in place: renaming over it would replace it.
+  const fs::file_status status = fs::status(file, ec);
+  if (fs::exists(status) && !fs::is_regular_file(status)) {
+    write_text(text, file, file, who);
+    return;
+  }
+  // A file through FILE.partial, renamed when whole: a failure (a full disk) leaves any
+  // previous FILE as it was.
+  fs::path partial = file;
+  partial += ".partial";
+  try {
+    write_text(text, partial, file, who);
+  } catch (const Error&) {
+    fs::remove(partial, ec);
+    throw;
+  }
+  fs::rename(partial, file, ec);
+  if (ec) {
+    fs::remove(partial, ec);
+    throw Error(who + ": cannot write '" + file.string() + "': " + ec.message());
   }
 }
 

@@ -15,8 +15,10 @@ std::string relative_reference(const std::filesystem::path& target,
 // The diagram as text: one line per block, connection, parameter, log column, metric.
 std::string format_diagram(const Json& diagram);
 
-// Writes `text` to `file`, creating its directory. Throws Error naming `who` ("formation")
-// and the file if it cannot be written.
+// Writes `text` to `file` whole (through `file`.partial, renamed; a device such as
+// /dev/stdout in place), creating its directory.
+// Throws Error naming `who` ("formation") and the file if it cannot be written; a previous
+// `file` is then kept.
 void write_diagram_text(const std::string& text, const std::filesystem::path& file,
                         const std::string& who);
 

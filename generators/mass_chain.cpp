@@ -4,6 +4,7 @@
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/format.hpp"
+#include "framework/engine/solver_settings.hpp"
 #include "generators/diagram_file.hpp"
 
 namespace flotilla::generators {
@@ -14,7 +15,7 @@ namespace {
 
 void validate(const MassChainSpec& spec) {
   if (spec.masses < 1 || spec.masses > kMaxChainMasses)
-    throw DiagramError("chain: masses must be an integer from 1 to " +
+    throw DiagramError("chain: --masses must be an integer from 1 to " +
                        std::to_string(kMaxChainMasses) + ", got " + std::to_string(spec.masses));
   auto positive = [](double value, const char* name) {
     if (!std::isfinite(value) || value <= 0.0)
@@ -23,12 +24,22 @@ void validate(const MassChainSpec& spec) {
   };
   positive(spec.mass, "--mass");
   positive(spec.t_final, "--t-final");
+  if (spec.t_final > kMaxChainFinalTime)
+    throw DiagramError("chain: --t-final must be at most " +
+                       std::to_string(static_cast<long long>(kMaxChainFinalTime)) +
+                       " (10^7 rows of the 0.01 s output grid), got " +
+                       format_number(spec.t_final));
   if (!std::isfinite(spec.stiffness) || spec.stiffness < 0.0)
     throw DiagramError("chain: --stiffness must be a finite number >= 0, got " +
                        format_number(spec.stiffness));
   if (!std::isfinite(spec.damping) || spec.damping < 0.0)
     throw DiagramError("chain: --damping must be a finite number >= 0, got " +
                        format_number(spec.damping));
+  try {
+    parse_linear_solver(spec.linear_solver);
+  } catch (const DiagramError& e) {
+    throw DiagramError(std::string("chain: --linear-solver: ") + e.what());
+  }
 }
 
 std::string mass_name(int i) {
@@ -104,6 +115,7 @@ Json mass_chain_diagram(const MassChainSpec& spec) {
 }
 
 void write_mass_chain(const MassChainSpec& spec, const fs::path& mass_json, const fs::path& file) {
+  validate(spec);
   std::error_code ec;
   if (!fs::is_regular_file(mass_json, ec))
     throw DiagramError("chain: the mass subsystem file '" + mass_json.string() + "' is not a file");

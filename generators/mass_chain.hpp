@@ -23,8 +23,11 @@ struct MassChainSpec {
   std::string mass_subsystem = "subsystems/chain_mass.json";  // as the file refers to it
 };
 
-// The largest chain written: 1.2 million blocks.
-inline constexpr int kMaxChainMasses = 100000;
+// The largest chain written: 600,002 blocks. The loader counts each mass's seven ports too
+// (19 per mass), so this is what its default limit (--max-blocks 10^6) accepts.
+inline constexpr int kMaxChainMasses = 50000;
+// The longest run: 10^7 rows of the 0.01 s output grid (--max-rows' default).
+inline constexpr double kMaxChainFinalTime = 1e5;
 
 // The diagram; logs x and v of the first and of the last mass. Throws DiagramError for a
 // bad spec (the message names the field and its value).

@@ -77,15 +77,17 @@ TEST(WriteErrors, AShortOutputOnAFullDeviceSaysWhy) {
 TEST(WriteErrors, GraphAndFormationIntoAFullDeviceNameIt) {
   TempDir dir("write-files");
   for (const std::string& command :
-       {"graph " + kMsd + " -o /dev/full", std::string("formation --vessels 2 --out /dev/full")}) {
+       {"graph " + kMsd + " -o /dev/full", std::string("formation --vessels 2 --out /dev/full"),
+        std::string("chain --masses 2 --out /dev/full")}) {
     SCOPED_TRACE(command);
     const CommandResult r = run_to(command, dir.file("stdout.txt"), dir);
     ASSERT_TRUE(r.exited);
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(Mentions(r.err, {"cannot write '/dev/full'", "No space left on device"}));
   }
-  // -o writes in place (no FILE.partial renamed over a device).
+  // -o and --out write a device in place (no FILE.partial renamed over it).
   EXPECT_FALSE(fs::exists("/dev/full.partial"));
+  EXPECT_TRUE(fs::is_character_file("/dev/full"));
 }
 
 TEST(WriteErrors, AnOutputFolderThatIsAFileIsNamed) {

@@ -111,9 +111,9 @@ TEST(MassChainGenerator, BadSpecificationsAreRejectedWithTheirValue) {
   };
   MassChainSpec spec;
   spec.masses = 0;
-  EXPECT_EQ(message(spec), "chain: masses must be an integer from 1 to 100000, got 0");
+  EXPECT_EQ(message(spec), "chain: --masses must be an integer from 1 to 50000, got 0");
   spec.masses = kMaxChainMasses + 1;
-  EXPECT_EQ(message(spec), "chain: masses must be an integer from 1 to 100000, got 100001");
+  EXPECT_EQ(message(spec), "chain: --masses must be an integer from 1 to 50000, got 50001");
   spec.masses = 2;
   spec.mass = 0.0;
   EXPECT_EQ(message(spec), "chain: --mass must be a finite number > 0, got 0");
@@ -126,6 +126,15 @@ TEST(MassChainGenerator, BadSpecificationsAreRejectedWithTheirValue) {
   spec.damping = 1.0;
   spec.t_final = -2.0;
   EXPECT_EQ(message(spec), "chain: --t-final must be a finite number > 0, got -2");
+  spec.t_final = 2e5;
+  EXPECT_EQ(message(spec),
+            "chain: --t-final must be at most 100000 (10^7 rows of the 0.01 s output grid), got "
+            "2e+05");
+  spec.t_final = 20.0;
+  spec.linear_solver = "bogus";
+  EXPECT_EQ(message(spec),
+            "chain: --linear-solver: unknown linear solver 'bogus' (expected auto, dense, klu, "
+            "krylov or none)");
 }
 
 // 12 blocks and 2 states per mass; the subsystem's ports cost nothing once built.
@@ -202,7 +211,7 @@ TEST(MassChainCli, BadArgumentsExitWithCodeTwoAndSayWhy) {
   const test::CommandResult zero =
       test::run_flotilla("chain --masses 0" + subsystem + " --out " + dir + "/a.json");
   EXPECT_EQ(zero.exit_code, 2);
-  EXPECT_NE(zero.err.find("masses must be an integer from 1 to 100000, got 0"), std::string::npos)
+  EXPECT_NE(zero.err.find("--masses must be an integer from 1 to 50000, got 0"), std::string::npos)
       << zero.err;
   EXPECT_FALSE(fs::exists(dir + "/a.json"));
 
@@ -222,6 +231,18 @@ TEST(MassChainCli, BadArgumentsExitWithCodeTwoAndSayWhy) {
       test::run_flotilla("chain --masses 5" + subsystem + " --out " + dir);
   EXPECT_EQ(into_directory.exit_code, 2);
   EXPECT_NE(into_directory.err.find("--out"), std::string::npos) << into_directory.err;
+
+  const test::CommandResult solver = test::run_flotilla("chain --masses 5 --linear-solver bogus" +
+                                                        subsystem + " --out " + dir + "/e.json");
+  EXPECT_EQ(solver.exit_code, 2);
+  EXPECT_NE(solver.err.find("unknown linear solver 'bogus'"), std::string::npos) << solver.err;
+  EXPECT_FALSE(fs::exists(dir + "/e.json"));
+
+  // The values are checked before the subsystem file is looked for.
+  const test::CommandResult both =
+      test::run_flotilla("chain --masses 0 --mass-subsystem no/mass.json --out " + dir + "/f.json");
+  EXPECT_EQ(both.exit_code, 2);
+  EXPECT_NE(both.err.find("--masses must be"), std::string::npos) << both.err;
 
   const test::CommandResult negative =
       test::run_flotilla("chain --masses 5 --damping -3" + subsystem + " --out " + dir + "/d.json");
