@@ -3,7 +3,6 @@
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sunlinsol/sunlinsol_dense.h>
-#include <sunlinsol/sunlinsol_klu.h>
 #include <sunlinsol/sunlinsol_spgmr.h>
 #include <sunmatrix/sunmatrix_dense.h>
 #include <sunmatrix/sunmatrix_sparse.h>
@@ -18,6 +17,7 @@
 
 #include "framework/engine/error.hpp"
 #include "framework/engine/format.hpp"
+#include "framework/engine/klu_kept_analysis.hpp"
 #include "framework/engine/linear_solver_choice.hpp"
 
 namespace flotilla {
@@ -194,12 +194,9 @@ void CvodeIntegrator::attach_linear_solver() {
     case LinearSolver::kSparse:
       matrix_.reset(SUNSparseMatrix(size_, size_, pattern_->nonzeros(), CSC_MAT, context_.get()));
       if (matrix_ == nullptr) throw Error("cvode: cannot allocate the sparse Jacobian");
-      linear_solver_.reset(SUNLinSol_KLU(y_.get(), matrix_.get(), context_.get()));
+      // KLU with AMD, keeping its analysis of the (fixed) pattern across re-initialisations.
+      linear_solver_.reset(make_klu_keeping_analysis(y_.get(), matrix_.get(), context_.get()));
       if (linear_solver_ == nullptr) throw Error("cvode: cannot create the KLU solver");
-      // AMD on A + A^T (KLU's own default; SUNDIALS' is COLAMD): the vessel's Jacobian is
-      // an arrow (many weights, each coupled to a few velocities), which AMD factors with
-      // little fill; COLAMD gives 6x the fill and 15x the refactorisation time here.
-      check(SUNLinSol_KLUSetOrdering(linear_solver_.get(), 0), "SUNLinSol_KLUSetOrdering");
       check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()),
             "CVodeSetLinearSolver");
       check(CVodeSetJacFn(memory_.get(), cvode_sparse_jacobian), "CVodeSetJacFn");
@@ -439,6 +436,7 @@ void CvodeIntegrator::collect(RunStats& stats) const {
   if (linear_solver_kind_ == LinearSolver::kSparse) {
     stats.jacobian_nonzeros = pattern_->nonzeros();
     stats.jacobian_column_groups = groups_.count;
+    stats.symbolic_analyses = klu_symbolic_analyses(linear_solver_.get());
   }
 }
 

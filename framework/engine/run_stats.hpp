@@ -11,6 +11,7 @@ struct RunStats {
   long jacobian_evaluations = 0;    // dense and klu: difference-quotient Jacobians
   long jacobian_nonzeros = 0;       // klu: entries of the sparsity pattern
   long jacobian_column_groups = 0;  // klu: right-hand sides per Jacobian
+  long symbolic_analyses = 0;       // klu: orderings of the pattern (AMD), one per run
   long linear_setups = 0;
   long linear_iterations = 0;         // Krylov: GMRES iterations
   long jacobian_vector_products = 0;  // Krylov: Jv products

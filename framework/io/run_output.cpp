@@ -29,6 +29,7 @@ Json run_report(const LoadedDiagram& diagram, const SolverSettings& s, const Run
       {"jacobian_evaluations", st.jacobian_evaluations},
       {"jacobian_nonzeros", st.jacobian_nonzeros},
       {"jacobian_column_groups", st.jacobian_column_groups},
+      {"symbolic_analyses", st.symbolic_analyses},
       {"linear_setups", st.linear_setups},
       {"linear_iterations", st.linear_iterations},
       {"jacobian_vector_products", st.jacobian_vector_products},

@@ -218,6 +218,45 @@ TEST(SparseSolver, FormationMatchesTheKrylovSolution) {
   }
 }
 
+// The zoh's 100 sample hits re-initialise CVODE 100 times; KLU orders the pattern once
+// and refactors on that analysis. x1''' = -x1 with x1(0) = 1, x1'(0) = x1''(0) = 0 has
+// x1 = e^-t / 3 + (2/3) e^(t/2) cos(sqrt(3) t / 2); h' = x1(kT) held over [kT, (k+1)T),
+// so h(nT) = T sum_{k<n} x1(kT).
+TEST(SparseSolver, KeepsItsSymbolicAnalysisAcrossSampleHits) {
+  const System sys = structured_system();
+  SolverSettings s;
+  s.linear_solver = LinearSolver::kSparse;
+  s.relative_tolerance = 1e-9;
+  s.absolute_tolerance = 1e-11;
+  s.final_time = 10.0;
+  s.output_interval = 0.1;
+  Simulator sim(sys, s);
+  MemorySink sink;
+  const RunResult r = sim.run(resolve_log(sys, {{"x1", "x1.y"}, {"h", "h.y"}}), sink);
+  ASSERT_EQ(r.status, RunResult::Status::kCompleted) << r.message;
+  EXPECT_EQ(r.stats.linear_solver, "klu");
+  EXPECT_GE(r.stats.reinitializations, 99);
+  EXPECT_GT(r.stats.linear_setups, r.stats.reinitializations);
+  EXPECT_EQ(r.stats.symbolic_analyses, 1);
+
+  auto x1 = [](double t) {
+    return std::exp(-t) / 3.0 + 2.0 / 3.0 * std::exp(t / 2.0) * std::cos(std::sqrt(3.0) * t / 2.0);
+  };
+  const auto& times = sink.times();
+  const auto x = sink.column("x1");
+  const auto h = sink.column("h");
+  ASSERT_EQ(times.size(), 101u);
+  double held_sum = 0.0;
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = 0.1 * static_cast<double>(i);
+    EXPECT_NEAR(times[i], t, 1e-12);
+    // rtol 1e-9 per step over some hundred steps, on the oscillation's envelope e^(t/2).
+    EXPECT_NEAR(x[i], x1(t), 1e-6 * (1.0 + std::exp(t / 2.0))) << "t = " << t;
+    EXPECT_NEAR(h[i], 0.1 * held_sum, 1e-6 * std::max(1.0, std::fabs(held_sum))) << "t = " << t;
+    held_sum += x1(t);
+  }
+}
+
 TEST(LinearSolverChoice, AutomaticIsDenseForSmallSystemsKluForLargeOnesKrylovForHuge) {
   SolverSettings s;
   const SparsityPattern p = jacobian_pattern(structured_system());
