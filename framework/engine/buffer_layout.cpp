@@ -36,15 +36,13 @@ PortId leaf_driver(const std::vector<DiagramEntry>& entries, const Drivers& driv
 void lay_out_blocks(const std::vector<DiagramEntry>& entries, SystemBlueprint& bp,
                     std::vector<int>& system_index) {
   system_index.assign(entries.size(), -1);
+  bp.blocks.reserve(entries.size());
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const DiagramEntry& e = entries[i];
     if (e.is_port) continue;
     system_index[i] = static_cast<int>(bp.blocks.size());
-    SystemBlock sb;
-    sb.name = e.name;
+    SystemBlock sb;  // its name, type and state options are moved in by lay_out_buffers
     sb.origin = e.origin.text();
-    sb.type = e.type;
-    sb.state_options = e.state_options;
     sb.state_offset = bp.state_size;
     sb.discrete_offset = bp.discrete_size;
     bp.state_size += e.block->continuous_state_size();
@@ -119,8 +117,15 @@ SystemBlueprint lay_out_buffers(std::vector<DiagramEntry>& entries, const Driver
   lay_out_inputs_and_names(entries, drivers, system_index, bp);
   bp.execution_order = to_steps(entries, system_index, schedule.execution_order);
   bp.initialization_order = to_steps(entries, system_index, schedule.initialization_order);
-  for (std::size_t i = 0; i < entries.size(); ++i)
-    if (!entries[i].is_port) bp.blocks[system_index[i]].block = std::move(entries[i].block);
+  // The entries are spent: their blocks, names, types and state options move over.
+  for (std::size_t i = 0; i < entries.size(); ++i) {
+    if (entries[i].is_port) continue;
+    SystemBlock& sb = bp.blocks[system_index[i]];
+    sb.block = std::move(entries[i].block);
+    sb.name = std::move(entries[i].name);
+    sb.type = std::move(entries[i].type);
+    sb.state_options = std::move(entries[i].state_options);
+  }
   return bp;
 }
 

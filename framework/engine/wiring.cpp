@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "framework/engine/format.hpp"
@@ -30,34 +31,57 @@ class EntryIndex {
   PortId resolve(const std::string& ref, bool output, const SourceLocation& origin) const;
 
  private:
+  // Throws the error for a reference whose block exists but whose port does not.
+  [[noreturn]] void fail(const std::string& ref, bool output, const SourceLocation& origin,
+                         const Block& b) const;
+
+  // Heterogeneous lookup: a block's name is found from a view of the reference.
+  struct NameHash {
+    using is_transparent = void;
+    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+  };
   const std::vector<DiagramEntry>& entries_;
-  std::unordered_map<std::string, int> index_;
+  std::unordered_map<std::string, int, NameHash, std::equal_to<>> index_;
 };
 
 PortId EntryIndex::resolve(const std::string& ref, bool output,
                            const SourceLocation& origin) const {
   const auto dot = ref.rfind('.');
-  const std::string block_name = dot == std::string::npos ? ref : ref.substr(0, dot);
+  const std::string_view block_name =
+      dot == std::string::npos ? std::string_view(ref) : std::string_view(ref).substr(0, dot);
   auto it = index_.find(block_name);
   if (it == index_.end())
-    throw DiagramError(
-        located_error(origin, "unknown block '" + shown(block_name) + "' in '" + shown(ref) + "'"));
+    throw DiagramError(located_error(
+        origin, "unknown block '" + shown(std::string(block_name)) + "' in '" + shown(ref) + "'"));
   const Block& b = *entries_[it->second].block;
+  // The common case first, without copying a name: the errors list the ports.
+  auto find = [&](const auto& ports) -> int {
+    if (dot == std::string::npos) return ports.size() == 1 ? 0 : -1;
+    const std::string_view port = std::string_view(ref).substr(dot + 1);
+    for (std::size_t k = 0; k < ports.size(); ++k)
+      if (ports[k].name == port) return static_cast<int>(k);
+    return -1;
+  };
+  const int k = output ? find(b.output_ports()) : find(b.input_ports());
+  if (k < 0) fail(ref, output, origin, b);
+  return {it->second, k};
+}
+
+void EntryIndex::fail(const std::string& ref, bool output, const SourceLocation& origin,
+                      const Block& b) const {
+  const auto dot = ref.rfind('.');
+  const std::string block_name = dot == std::string::npos ? ref : ref.substr(0, dot);
   const auto outs = names_of(b.output_ports());
   const auto ins = names_of(b.input_ports());
   const auto& wanted = output ? outs : ins;
   const auto& other = output ? ins : outs;
   const char* role = output ? "output" : "input";
-  if (dot == std::string::npos) {
-    if (wanted.size() == 1) return {it->second, 0};
+  if (dot == std::string::npos)
     throw DiagramError(located_error(origin, "'" + shown(ref) + "' must name one " + role +
                                                  " port of block '" + shown(block_name) + "' as '" +
                                                  shown(block_name) + ".port' (its " + role +
                                                  "s: " + join_or_none(wanted) + ")"));
-  }
   const std::string port = ref.substr(dot + 1);
-  for (std::size_t k = 0; k < wanted.size(); ++k)
-    if (wanted[k] == port) return {it->second, static_cast<int>(k)};
   if (std::find(other.begin(), other.end(), port) != other.end())
     throw DiagramError(located_error(
         origin, "'" + shown(ref) + "' is an " + (output ? "input" : "output") +
@@ -75,10 +99,11 @@ Drivers resolve_connections(const std::vector<DiagramEntry>& entries,
                             const std::vector<DiagramConnection>& connections) {
   const EntryIndex index(entries);
   Drivers drivers(entries.size());
-  std::vector<std::vector<SourceLocation>> driver_origin(entries.size());
+  // Which connection drives each input, for the error of an input connected twice.
+  std::vector<std::vector<const DiagramConnection*>> driven_by(entries.size());
   for (std::size_t i = 0; i < entries.size(); ++i) {
     drivers[i].assign(entries[i].block->input_ports().size(), PortId{});
-    driver_origin[i].assign(entries[i].block->input_ports().size(), SourceLocation{});
+    driven_by[i].assign(entries[i].block->input_ports().size(), nullptr);
   }
   auto label = [&](PortId id, bool output) { return port_label(entries, id, output); };
   for (const auto& c : connections) {
@@ -94,10 +119,10 @@ Drivers resolve_connections(const std::vector<DiagramEntry>& entries,
     if (slot.entry >= 0)
       throw DiagramError(located_error(
           c.origin, "input " + label(dst, false) + " is connected twice: from " +
-                        label(slot, true) + " (" + driver_origin[dst.entry][dst.port].text() +
+                        label(slot, true) + " (" + driven_by[dst.entry][dst.port]->origin.text() +
                         ") and from " + label(src, true)));
     slot = src;
-    driver_origin[dst.entry][dst.port] = c.origin;
+    driven_by[dst.entry][dst.port] = &c;
   }
   return drivers;
 }

@@ -13,6 +13,7 @@
 #include "framework/engine/registry.hpp"
 #include "framework/io/diagram_file.hpp"
 #include "framework/io/figure_spec.hpp"
+#include "framework/io/file_cache.hpp"
 #include "framework/io/json_shape.hpp"
 #include "framework/io/parameter_scope.hpp"
 #include "framework/io/subsystems.hpp"
@@ -87,7 +88,7 @@ class Loader {
                   const std::map<std::string, std::string>& variants,
                   const SourceLocation* instance, LoadedDiagram* top, Exports* exports = nullptr) {
     try {
-      const std::string canonical = std::filesystem::weakly_canonical(file).string();
+      const std::string& canonical = files_.canonical_path(file);
       for (const auto& f : stack_)
         if (f == canonical)
           throw DiagramError(SourceLocation{file, ""}, "the subsystem includes itself (through " +
@@ -130,11 +131,10 @@ class Loader {
   // FLOTILLA_PLUGIN_PATH) and loaded before its blocks are made.
   void load_plugins(const Json& root, const std::string& file) {
     if (!root.contains("plugins")) return;
-    const SourceLocation at{file, "/plugins"};
     const Json& names = array_at(root, "plugins", SourceLocation{file, ""});
     const std::string folder = std::filesystem::path(file).parent_path().string();
     for (std::size_t i = 0; i < names.size(); ++i) {
-      const SourceLocation entry = at / ("/" + std::to_string(i));
+      const SourceLocation entry{file, "/plugins/" + std::to_string(i)};
       if (!names[i].is_string())
         throw DiagramError(entry, "expected a plugin file name, got " + type_name(names[i]));
       try {
@@ -207,12 +207,11 @@ class Loader {
   void declare_subsystem(FileContext& here, const Json& spec, const SourceLocation& at,
                          const std::string& name, const Json& params, LocalBlock& local) {
     local.kind = Kind::kSubsystem;
-    local.file = find_diagram_file(here.file, string_at(spec, "subsystem", at), at / "/subsystem");
+    local.file = files_.subsystem_path(here.file, string_at(spec, "subsystem", at), at);
     const auto variants = variant_bindings(spec, at);
-    const Json sub_root = read_diagram_file(local.file, &at);
+    const Json& sub_root = files_.subsystem_root(local.file, at);
     check_bindings(sub_root, local.file, params, variants, at);
-    std::map<std::string, Json> bound;
-    for (const auto& [k, value] : params.items()) bound[k] = value;
+    auto bound = params.get<std::map<std::string, Json>>();
     Exports exports;
     try {
       load_file(local.file, sub_root, here.prefix + name + "/", std::move(bound), {}, variants, &at,
@@ -420,6 +419,7 @@ class Loader {
   std::vector<ConditionResult> conditions_;  // every file's, as they load
   std::int64_t blocks_ = 0;                  // the blocks declared so far (count_block)
   VariantSelector variants_;
+  FileCache files_;  // each subsystem file found, read and checked once per load
 };
 
 }  // namespace

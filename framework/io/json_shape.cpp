@@ -26,17 +26,18 @@ bool is_identifier(const std::string& s) {
   });
 }
 
-void check_object(const Json& v, const SourceLocation& at, const std::string& expected,
-                  const std::set<std::string>& allowed) {
+void check_object(const Json& v, const SourceLocation& at, std::string_view expected,
+                  std::initializer_list<std::string_view> allowed) {
   if (!v.is_object())
     throw DiagramError(at.pointer.empty() ? SourceLocation{at.file, "/"} : at,
-                       "expected " + expected + ", got " + type_name(v));
+                       "expected " + std::string(expected) + ", got " + type_name(v));
   for (const auto& [k, value] : v.items())
-    if (!allowed.count(k))
-      throw DiagramError(
-          at / ("/" + k),
-          "unknown key '" + k + "' (allowed here: " +
-              join_or_none(std::vector<std::string>(allowed.begin(), allowed.end())) + ")");
+    if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+      std::vector<std::string> sorted(allowed.begin(), allowed.end());
+      std::sort(sorted.begin(), sorted.end());
+      throw DiagramError(at / ("/" + k),
+                         "unknown key '" + k + "' (allowed here: " + join_or_none(sorted) + ")");
+    }
 }
 
 std::string string_at(const Json& obj, const std::string& key, const SourceLocation& at) {
