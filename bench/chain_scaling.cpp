@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <ostream>
+#include <string>
 
 #include "bench/null_sink.hpp"
 #include "bench/rhs_timing.hpp"
@@ -58,8 +59,12 @@ ChainRow measure(int masses, const ChainScalingOptions& options,
   return r;
 }
 
-double ratio(double value, double previous) {
-  return previous > 0.0 ? value / previous : 0.0;
+// "value / previous" for the ratio columns; blank for the first row (nothing above).
+std::string ratio(double value, const double* previous) {
+  if (previous == nullptr || *previous <= 0.0) return "    ";
+  char text[32];
+  std::snprintf(text, sizeof text, "%4.1f", value / *previous);
+  return text;
 }
 
 }  // namespace
@@ -72,9 +77,9 @@ bool measure_chain_scaling(const ChainScalingOptions& options, std::ostream& out
     rows.push_back(measure(n, options, directory));
     std::fprintf(stderr, "chain: N = %d done in %.2f s\n", n, rows.back().stats.wall_seconds);
   }
-  out << "Mass chains (`flotilla chain`: 12 blocks per mass), " << options.t_final
-      << " s each, bdf rtol 1e-6 atol 1e-8, klu; the fastest of " << options.repeats
-      << " runs and of " << options.repeats
+  out << "Mass chains (`flotilla chain`: " << generators::kBlocksPerMass << " blocks per mass), "
+      << options.t_final << " s each, bdf rtol 1e-6 atol 1e-8, klu; the fastest of "
+      << options.repeats << " runs and of " << options.repeats
       << " timings of the right-hand side; x 10: the ratio to the row above\n\n";
   out << "|      N |  blocks | load [s] | steps | rhs | rhs (Jac.) | run [s] | us / step | x 10 | "
          "us / rhs | x 10 |\n";
@@ -85,12 +90,13 @@ bool measure_chain_scaling(const ChainScalingOptions& options, std::ostream& out
     const ChainRow* before = i > 0 ? &rows[i - 1] : nullptr;
     char line[320];
     std::snprintf(line, sizeof line,
-                  "| %6d | %7d | %8.3f | %5ld | %3ld | %10ld | %7.3f | %9.1f | %4.1f | %8.1f | "
-                  "%4.1f |\n",
+                  "| %6d | %7d | %8.3f | %5ld | %3ld | %10ld | %7.3f | %9.1f | %s | %8.1f | "
+                  "%s |\n",
                   r.masses, r.blocks, r.load_seconds, r.stats.steps, r.stats.rhs_evaluations,
                   r.stats.linear_rhs_evaluations, r.stats.wall_seconds, 1e6 * r.step_seconds,
-                  before ? ratio(r.step_seconds, before->step_seconds) : 0.0, 1e6 * r.rhs_seconds,
-                  before ? ratio(r.rhs_seconds, before->rhs_seconds) : 0.0);
+                  ratio(r.step_seconds, before ? &before->step_seconds : nullptr).c_str(),
+                  1e6 * r.rhs_seconds,
+                  ratio(r.rhs_seconds, before ? &before->rhs_seconds : nullptr).c_str());
     out << line;
   }
   out << "\n(target: the cost per step grows by at most 12 for 10 times the masses)\n";

@@ -29,12 +29,13 @@ void validate(const MassChainSpec& spec) {
                        std::to_string(static_cast<long long>(kMaxChainFinalTime)) +
                        " (10^7 rows of the 0.01 s output grid), got " +
                        format_number(spec.t_final));
-  if (!std::isfinite(spec.stiffness) || spec.stiffness < 0.0)
-    throw DiagramError("chain: --stiffness must be a finite number >= 0, got " +
-                       format_number(spec.stiffness));
-  if (!std::isfinite(spec.damping) || spec.damping < 0.0)
-    throw DiagramError("chain: --damping must be a finite number >= 0, got " +
-                       format_number(spec.damping));
+  auto non_negative = [](double value, const char* name) {
+    if (!std::isfinite(value) || value < 0.0)
+      throw DiagramError(std::string("chain: ") + name + " must be a finite number >= 0, got " +
+                         format_number(value));
+  };
+  non_negative(spec.stiffness, "--stiffness");
+  non_negative(spec.damping, "--damping");
   try {
     parse_linear_solver(spec.linear_solver);
   } catch (const DiagramError& e) {

@@ -23,6 +23,11 @@ struct MassChainSpec {
   std::string mass_subsystem = "subsystems/chain_mass.json";  // as the file refers to it
 };
 
+// A chain of N masses has kBlocksPerMass N + 2 blocks (the walls' Constant and the force's
+// Sine) and kStatesPerMass N continuous states: subsystems/chain_mass.json's blocks.
+inline constexpr int kBlocksPerMass = 12;
+inline constexpr int kStatesPerMass = 2;
+
 // The largest chain written: 600,002 blocks. The loader counts each mass's seven ports too
 // (19 per mass), so this is what its default limit (--max-blocks 10^6) accepts.
 inline constexpr int kMaxChainMasses = 50000;

@@ -27,8 +27,8 @@ int chain_command(const ChainOptions& options) {
   check_output_file(options.out, "--out");
   generators::write_mass_chain(options.spec, options.mass_subsystem, options.out);
   std::cout << "flotilla: wrote " << options.out << ": " << options.spec.masses << " masses, "
-            << 12 * options.spec.masses + 2 << " blocks, " << 2 * options.spec.masses
-            << " states\n";
+            << generators::kBlocksPerMass * options.spec.masses + 2 << " blocks, "
+            << generators::kStatesPerMass * options.spec.masses << " states\n";
   return 0;
 }
 

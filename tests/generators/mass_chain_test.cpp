@@ -146,8 +146,10 @@ TEST(MassChainGenerator, WrittenChainsBuildTwelveBlocksAndTwoStatesPerMass) {
     const std::string file = dir + "/chain" + std::to_string(n) + ".json";
     write_mass_chain(spec, mass_json(), file);
     const LoadedDiagram d = load_diagram(file);
-    EXPECT_EQ(d.system.blocks().size(), static_cast<std::size_t>(12 * n + 2)) << n;
-    EXPECT_EQ(d.system.state_size(), 2 * n);
+    EXPECT_EQ(d.system.blocks().size(),
+              static_cast<std::size_t>(generators::kBlocksPerMass * n + 2))
+        << n;
+    EXPECT_EQ(d.system.state_size(), generators::kStatesPerMass * n);
   }
   EXPECT_THROW(write_mass_chain(MassChainSpec{.masses = 2}, dir, dir + "/x.json"), DiagramError);
 }
