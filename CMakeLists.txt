@@ -57,6 +57,18 @@ if(FLOTILLA_WERROR)
   target_compile_options(flotilla_warnings INTERFACE -Werror)
 endif()
 
+# Unity builds of the libraries and programs (16 sources per translation unit): their
+# sources share heavy headers (Eigen, nlohmann json, the registry), which a batch parses
+# and instantiates once; a block's 28-line file otherwise takes 4 s, nearly all of it
+# headers. The tests stay one file per translation unit: their file-local helpers and
+# constants share names across files.
+option(FLOTILLA_UNITY_BUILD "Build the libraries and programs as unity builds" ON)
+function(flotilla_unity_build)
+  if(FLOTILLA_UNITY_BUILD)
+    set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+  endif()
+endfunction()
+
 # The framework in three layers, each its own library, dependencies pointing one way
 # (studies -> io -> engine; docs/architecture.md). tests/layering/check_layers.cmake fails
 # the build's test suite if a file includes a layer above its own.
@@ -109,6 +121,7 @@ target_link_libraries(flotilla_studies PUBLIC flotilla_io PRIVATE SUNDIALS::kins
 # All three, for the command line, the tests and the benchmark.
 add_library(flotilla_framework INTERFACE)
 target_link_libraries(flotilla_framework INTERFACE flotilla_studies)
+flotilla_unity_build(flotilla_engine flotilla_io flotilla_studies)
 
 # Physical models, independent of the engine.
 file(GLOB FLOTILLA_MODEL_SOURCES CONFIGURE_DEPENDS models/*.cpp)
@@ -117,6 +130,7 @@ if(FLOTILLA_MODEL_SOURCES)
   target_include_directories(flotilla_models PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(flotilla_models PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
                         PRIVATE flotilla_warnings)
+  flotilla_unity_build(flotilla_models)
 endif()
 
 # The built-in blocks: a shared library whose blocks register themselves when it is loaded
@@ -126,6 +140,7 @@ add_library(flotilla_blocks SHARED ${FLOTILLA_BLOCK_SOURCES})
 set_target_properties(flotilla_blocks PROPERTIES EXPORT_NAME blocks VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(flotilla_blocks PUBLIC flotilla_engine PRIVATE flotilla_warnings)
+flotilla_unity_build(flotilla_blocks)
 if(TARGET flotilla_models)
   target_link_libraries(flotilla_blocks PRIVATE flotilla_models)
 endif()
@@ -136,17 +151,20 @@ add_library(flotilla_testing SHARED ${FLOTILLA_TESTING_SOURCES})
 set_target_properties(flotilla_testing PROPERTIES EXPORT_NAME testing VERSION ${PROJECT_VERSION}
                       SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(flotilla_testing PUBLIC flotilla_engine PRIVATE flotilla_warnings)
+flotilla_unity_build(flotilla_testing)
 
 # Diagram generators (formations of N vessels), used by the command line and the benchmark.
 file(GLOB FLOTILLA_GENERATOR_SOURCES CONFIGURE_DEPENDS generators/*.cpp)
 if(FLOTILLA_GENERATOR_SOURCES)
   add_library(flotilla_generators STATIC ${FLOTILLA_GENERATOR_SOURCES})
   target_link_libraries(flotilla_generators PUBLIC flotilla_engine PRIVATE flotilla_warnings)
+  flotilla_unity_build(flotilla_generators)
 endif()
 
 # The command line.
 file(GLOB FLOTILLA_APP_SOURCES CONFIGURE_DEPENDS apps/flotilla/*.cpp)
 add_executable(flotilla ${FLOTILLA_APP_SOURCES})
+flotilla_unity_build(flotilla)
 target_link_libraries(flotilla PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
                       flotilla_warnings)
 if(TARGET flotilla_generators)

@@ -3,6 +3,7 @@
 file(GLOB FLOTILLA_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baseline/*.cpp)
 if(FLOTILLA_BASELINE_SOURCES)
   add_library(flotilla_baseline STATIC ${FLOTILLA_BASELINE_SOURCES})
+  flotilla_unity_build(flotilla_baseline)
   target_link_libraries(flotilla_baseline PUBLIC flotilla_framework flotilla_models
                         PRIVATE flotilla_warnings)
 endif()
@@ -13,6 +14,7 @@ option(FLOTILLA_BUILD_BENCHMARK "Build flotilla_bench" ON)
 file(GLOB FLOTILLA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 if(FLOTILLA_BENCH_SOURCES AND FLOTILLA_BUILD_BENCHMARK)
   add_executable(flotilla_bench ${FLOTILLA_BENCH_SOURCES})
+  flotilla_unity_build(flotilla_bench)
   target_link_libraries(flotilla_bench PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
                         flotilla_warnings)
   target_include_directories(flotilla_bench PRIVATE ${PROJECT_SOURCE_DIR})

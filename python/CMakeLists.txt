@@ -12,6 +12,7 @@ set(FLOTILLA_PYTHON_EXECUTABLE ${Python_EXECUTABLE} CACHE INTERNAL "")
 
 file(GLOB FLOTILLA_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 pybind11_add_module(_flotilla MODULE NO_EXTRAS ${FLOTILLA_PYTHON_SOURCES})
+flotilla_unity_build(_flotilla)
 target_link_libraries(_flotilla PRIVATE flotilla_blocks flotilla_framework flotilla_warnings)
 set(FLOTILLA_PYTHON_DIR ${PROJECT_BINARY_DIR}/python/flotilla)
 set_target_properties(_flotilla PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FLOTILLA_PYTHON_DIR}

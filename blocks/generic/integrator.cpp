@@ -10,11 +10,7 @@
 
 namespace flotilla::blocks {
 
-namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-}  // namespace
+namespace {}  // namespace
 
 Integrator::Integrator(Eigen::VectorXd initial_condition)
     : Integrator(std::move(initial_condition), IntegratorOptions{}) {}
@@ -32,9 +28,9 @@ Integrator::Integrator(Eigen::VectorXd initial_condition, IntegratorOptions opti
     declare_input("value", n);
     surfaces.push_back({"reset", *options.reset});
   }
-  lower_ = options.lower_limit.size() == 0 ? Eigen::VectorXd::Constant(n, -kInf)
+  lower_ = options.lower_limit.size() == 0 ? Eigen::VectorXd::Constant(n, -detail::kNoLimit)
                                            : std::move(options.lower_limit);
-  upper_ = options.upper_limit.size() == 0 ? Eigen::VectorXd::Constant(n, kInf)
+  upper_ = options.upper_limit.size() == 0 ? Eigen::VectorXd::Constant(n, detail::kNoLimit)
                                            : std::move(options.upper_limit);
   declare_limits(surfaces);
   if (surfaces.size() == 1) surfaces[0].name = "";
@@ -200,10 +196,10 @@ std::unique_ptr<Block> make_integrator(const Params& p) {
   const int n = static_cast<int>(x0.size());
   IntegratorOptions options;
   options.reset = reset_direction(p);
-  options.lower_limit =
-      p.has("lower_limit") ? p.vector("lower_limit", n) : Eigen::VectorXd::Constant(n, -kInf);
-  options.upper_limit =
-      p.has("upper_limit") ? p.vector("upper_limit", n) : Eigen::VectorXd::Constant(n, kInf);
+  options.lower_limit = p.has("lower_limit") ? p.vector("lower_limit", n)
+                                             : Eigen::VectorXd::Constant(n, -detail::kNoLimit);
+  options.upper_limit = p.has("upper_limit") ? p.vector("upper_limit", n)
+                                             : Eigen::VectorXd::Constant(n, detail::kNoLimit);
   return std::make_unique<Integrator>(std::move(x0), std::move(options));
 }
 

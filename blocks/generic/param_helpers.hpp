@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,9 @@
 namespace flotilla::blocks::detail {
 
 using flotilla::format_number;
+
+// A limit that does not limit: the default of the saturation and integrator limits.
+inline constexpr double kNoLimit = std::numeric_limits<double>::infinity();
 
 // 1 / time_constant, after checking that the time constant is a positive number (for the
 // first-order blocks, which integrate with its inverse).

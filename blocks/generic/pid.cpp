@@ -13,7 +13,6 @@ namespace flotilla::blocks {
 
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
 // Modes: the saturation's (-1 lower, 0 linear, +1 upper), then the time of the last crossing
 // its handler took (switching_helpers.hpp); with clamping, the mode clamped (-1 / 0 / +1), the
 // time of the last integrand crossing and the time of the last exit from saturation.
@@ -212,8 +211,8 @@ std::unique_ptr<Block> make_pid(const Params& p) {
   s.initial_condition_filter = p.scalar("initial_condition_filter", 0.0);
   if (p.has("initial_condition_filter") && s.D == 0.0)
     throw p.error("initial_condition_filter", "not allowed with D = 0 (no derivative filter)");
-  s.upper_saturation_limit = p.scalar("upper_saturation_limit", kInf);
-  s.lower_saturation_limit = p.scalar("lower_saturation_limit", -kInf);
+  s.upper_saturation_limit = p.scalar("upper_saturation_limit", detail::kNoLimit);
+  s.lower_saturation_limit = p.scalar("lower_saturation_limit", -detail::kNoLimit);
   s.anti_windup = static_cast<AntiWindup>(
       detail::choice(p, "anti_windup_method", "none", {"none", "back_calculation", "clamping"}));
   s.Kb = p.scalar("Kb", 1.0);
