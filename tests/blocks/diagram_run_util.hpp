@@ -16,9 +16,13 @@ inline void connect_all(DiagramBuilder& b,
   for (const auto& [from, to] : connections) b.connect(from, to);
 }
 
+// A run's log and result (one definition for every block test: source_diagram_util.hpp
+// shares it).
 struct DiagramRun {
   MemorySink sink;
   RunResult result;
+  // The last logged value of `column`.
+  double last(const std::string& column) const { return sink.column(column).back(); }
 };
 
 // Builds `b` and runs it from 0 to t_final (rtol 1e-11, atol 1e-12, a row every 0.05),

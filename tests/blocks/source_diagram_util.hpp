@@ -6,6 +6,7 @@
 
 #include "framework/engine/simulator.hpp"
 #include "framework/io/json_loader.hpp"
+#include "tests/blocks/diagram_run_util.hpp"
 #include "tests/support/test_support.hpp"
 
 namespace flotilla::testing {
@@ -17,13 +18,6 @@ inline std::string write_text(const std::string& dir, const std::string& name,
   std::ofstream(path) << text;
   return path;
 }
-
-struct DiagramRun {
-  MemorySink sink;
-  RunResult result;
-  // The last logged value of `column`.
-  double last(const std::string& column) const { return sink.column(column).back(); }
-};
 
 // Loads the diagram file at `path` and runs it with its own solver settings.
 inline DiagramRun run_diagram_file(const std::string& path) {
