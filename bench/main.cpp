@@ -1,6 +1,7 @@
 // flotilla_bench: the framework's overhead against a hand-fused baseline, the cost of
-// formations of N vessels, and an Fcn block's expression against the same expression from
-// primitive blocks. Prints tables (Markdown); run from the repository root.
+// formations of N vessels, an Fcn block's expression against the same expression from
+// primitive blocks, a plugin's block, linearization, mass chains and a sweep's per-case
+// overhead. Prints tables (Markdown); run from the repository root.
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -10,6 +11,7 @@
 #include "bench/linearization_scaling.hpp"
 #include "bench/plugin_comparison.hpp"
 #include "bench/scaling.hpp"
+#include "bench/sweep_overhead.hpp"
 #include "blocks/builtin_blocks.hpp"
 #include "framework/engine/error.hpp"
 
@@ -32,6 +34,8 @@ int main(int argc, char** argv) {
   bool skip_linearization = false;
   flotilla::bench::ChainScalingOptions chain;
   bool skip_chain = false;
+  flotilla::bench::SweepOverheadOptions sweep;
+  bool skip_sweep = false;
   app.add_option("--repeats", comparison.repeats, "runs of the diagram and of the baseline each")
       ->check(CLI::PositiveNumber);
   app.add_option("--t-final", comparison.t_final, "horizon of the five-vessel runs [s]")
@@ -68,6 +72,9 @@ int main(int argc, char** argv) {
   app.add_option("--chain-repeats", chain.repeats, "runs per mass chain (the fastest counts)")
       ->check(CLI::PositiveNumber);
   app.add_flag("--skip-chain", skip_chain, "no mass chains");
+  app.add_option("--sweep-cases", sweep.cases, "cases of the sweep overhead's sweep")
+      ->check(CLI::Range(2, 10000));
+  app.add_flag("--skip-sweep", skip_sweep, "no sweep overhead");
   CLI11_PARSE(app, argc, argv);
   chain.work_directory = scaling.work_directory;
   try {
@@ -84,6 +91,8 @@ int main(int argc, char** argv) {
       ok = flotilla::bench::measure_linearization(linearization, std::cout) && ok;
     if (!skip_chain) std::cout << "\n";
     if (!skip_chain) ok = flotilla::bench::measure_chain_scaling(chain, std::cout) && ok;
+    if (!skip_sweep) std::cout << "\n";
+    if (!skip_sweep) ok = flotilla::bench::measure_sweep_overhead(sweep, std::cout) && ok;
     return ok ? 0 : 2;
   } catch (const flotilla::Error& e) {
     std::cerr << "flotilla_bench: error: " << e.what() << "\n";

@@ -21,6 +21,7 @@ class CvodeIntegrator final : public Integrator {
   Reached advance(double tout, double tstop, std::span<double> x) override;
   std::span<const int> zero_crossings_found() const override { return roots_found_; }
   void collect(RunStats& stats) const override;
+  bool start_afresh() override;
 
   // Called by CVODE's error handler.
   void record_error(const char* function, const char* message);

@@ -55,8 +55,13 @@ class Integrator {
   // After advance() stopped at a zero crossing: per surface 1 (rising through zero), -1
   // (falling) or 0 (no crossing).
   virtual std::span<const int> zero_crossings_found() const { return {}; }
-  // Adds this integrator's counters over its whole life (all resets) to stats.
+  // Adds this integrator's counters since it was made or started afresh (over all its
+  // resets) to stats.
   virtual void collect(RunStats& stats) const = 0;
+  // Prepares a new run on what this integrator holds, whose numbers are then a new
+  // integrator's: the counters start from zero, the next reset() starts as the first did.
+  // Returns false if this integrator cannot (a new one is made then).
+  virtual bool start_afresh() { return false; }
 };
 
 // The integrator the settings ask for (framework/engine/integrator_factory.cpp): none

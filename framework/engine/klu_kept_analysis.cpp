@@ -1,8 +1,10 @@
 #include "framework/engine/klu_kept_analysis.hpp"
 
 #include <sunlinsol/sunlinsol_klu.h>
+#include <sunmatrix/sunmatrix_sparse.h>
 
 #include <new>
+#include <utility>
 
 namespace flotilla {
 
@@ -12,6 +14,7 @@ namespace {
 struct KeptAnalysis {
   SUNLinearSolver klu = nullptr;
   long analyses = 0;
+  bool factor_afresh = false;  // the next setup factors anew on the kept analysis
 };
 
 KeptAnalysis& kept(SUNLinearSolver s) {
@@ -40,9 +43,25 @@ int initialize(SUNLinearSolver s) {
   return SUNLS_SUCCESS;
 }
 
+// What SUNDIALS' setup does after its analysis: a numeric factorisation of these values
+// (klu_factor, pivoting afresh) on the analysis, here the kept one.
+int factor_on_kept_analysis(SUNLinearSolverContent_KLU klu, SUNMatrix matrix) {
+  if (klu->numeric != nullptr) sun_klu_free_numeric(&klu->numeric, &klu->common);
+  klu->numeric =
+      sun_klu_factor(SUNSparseMatrix_IndexPointers(matrix), SUNSparseMatrix_IndexValues(matrix),
+                     SUNSparseMatrix_Data(matrix), klu->symbolic, &klu->common);
+  klu->last_flag = klu->numeric == nullptr ? SUNLS_PACKAGE_FAIL_REC : SUNLS_SUCCESS;
+  return klu->last_flag;
+}
+
 int setup(SUNLinearSolver s, SUNMatrix matrix) {
-  if (klu_content(s)->first_factorize != 0) ++kept(s).analyses;
-  return SUNLinSolSetup(kept(s).klu, matrix);
+  KeptAnalysis& k = kept(s);
+  const bool afresh = std::exchange(k.factor_afresh, false);
+  if (klu_content(s)->first_factorize != 0)
+    ++k.analyses;
+  else if (afresh)
+    return factor_on_kept_analysis(klu_content(s), matrix);
+  return SUNLinSolSetup(k.klu, matrix);
 }
 
 int solve(SUNLinearSolver s, SUNMatrix matrix, N_Vector x, N_Vector b, realtype tolerance) {
@@ -101,6 +120,11 @@ SUNLinearSolver make_klu_keeping_analysis(N_Vector y, SUNMatrix matrix, SUNConte
 
 long klu_symbolic_analyses(SUNLinearSolver solver) {
   return kept(solver).analyses;
+}
+
+void klu_start_afresh(SUNLinearSolver solver) {
+  kept(solver).analyses = 0;
+  kept(solver).factor_afresh = true;
 }
 
 }  // namespace flotilla

@@ -97,14 +97,7 @@ Simulator::Simulator(const System& system, SolverSettings settings)
   continuous_steps_ = calls(continuous_order_);
   rhs_steps_ = calls(steps_read_by(system_, continuous_order_, with_state));
   derivatives_ = derivative_calls(system_, contexts_, stateful_blocks_);
-  gather_state_options();
-  gather_zero_crossings();
-  gather_time_events_and_major_steps();
-  // Simulink's default largest step, (t_final - t_start) / 50, for a diagram with located
-  // surfaces and no max_step of its own: a surface that reads only sources (a Sine into a
-  // Switch) would otherwise be stepped over, crossing twice within one long step.
-  if (settings_.max_step == 0.0 && !crossing_directions_.empty())
-    settings_.max_step = (settings_.final_time - settings_.start_time) / 50.0;
+  read_block_options();
 }
 
 void Simulator::gather_state_options() {
@@ -116,6 +109,8 @@ void Simulator::gather_state_options() {
     return sb.state_options.nonnegative;
   });
   const auto n = static_cast<std::size_t>(system_.state_size());
+  absolute_tolerances_.clear();
+  constraints_.clear();
   if (any_atol) absolute_tolerances_.assign(n, settings_.absolute_tolerance);
   if (any_nonnegative) constraints_.assign(n, 0.0);
   for (const SystemBlock& sb : blocks) {
@@ -382,8 +377,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
   begin_log(columns, sink);
   // An output row between hits and major steps computes only what the columns read.
   log_steps_ = calls(steps_for_columns(system_, continuous_order_, columns));
-  RunState run{columns, sink, result, make_integrator(settings_, *this, system_.state_size()),
-               first_ticks()};
+  RunState run{columns, sink, result, integrator_for_run(), first_ticks()};
   run.t = settings_.start_time;
   run.events = options.events;
   try {
@@ -422,6 +416,7 @@ RunResult Simulator::run(const std::vector<LogColumn>& columns, SignalSink& sink
   sink.flush();
   result.end_time = run.t;
   run.integrator->collect(result.stats);
+  kept_.integrator = std::move(run.integrator);
   result.stats.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return result;

@@ -110,9 +110,19 @@ class Simulator final : private OdeSystem {
 
   // Runs from settings.start_time to settings.final_time, logging `columns` into `sink`.
   // A solver failure does not throw: it is reported in the result, after the rows
-  // logged up to it have been written.
+  // logged up to it have been written. A later run starts afresh (as a new Simulator's
+  // would) and re-uses the integrator of the last when nothing it was made from differs:
+  // CVODE's memory, its linear solver's workspace and KLU's symbolic analysis.
   RunResult run(const std::vector<LogColumn>& columns, SignalSink& sink,
                 const RunOptions& options = {});
+
+  // For a sweep's next case: the System's blocks were replaced by a build with other
+  // parameter values and the same structure (System::take_blocks_from), and the settings
+  // may differ. Keeps the buffers, contexts, orders, call arrays and Jacobian pattern;
+  // points the calls at the new blocks and reads again what blocks and settings decide
+  // (state options, zero-crossing surfaces, time events, major steps). The next run's
+  // numbers are those of a new Simulator of the System.
+  void rebind(SolverSettings settings);
 
   // The right-hand side exactly as the integrator calls it: outputs of the continuous
   // blocks at (t, x), then xdot; returns 1 if xdot is not finite. For tests and
@@ -169,6 +179,8 @@ class Simulator final : private OdeSystem {
   void run_steps(const std::vector<StepCall>& steps);
   std::vector<StepCall> calls(const std::vector<OutputStep>& steps) const;
   void initialize();
+  void read_block_options();
+  std::unique_ptr<Integrator> integrator_for_run();
   void gather_state_options();
   void note_non_finite(double t, const double* xdot);
   void log_row(double t, const std::vector<LogColumn>& columns, SignalSink& sink);
@@ -260,6 +272,15 @@ class Simulator final : private OdeSystem {
   std::vector<int> time_event_blocks_;                // blocks with time events
   std::vector<double> next_time_events_;              // per such block: its next one
   std::vector<int> major_step_blocks_;                // blocks with major steps, in execution order
+  // The last run's integrator, and what it was made from (integrator_for_run).
+  struct KeptIntegrator {
+    std::unique_ptr<Integrator> integrator;
+    SolverSettings settings;
+    std::vector<double> absolute_tolerances;
+    std::vector<double> constraints;
+    std::vector<int> crossing_directions;
+  };
+  KeptIntegrator kept_;
   // Linearization input points (set_input_points): the inputs that read a perturbation.
   struct PerturbedInput {
     int block = 0;

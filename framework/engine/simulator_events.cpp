@@ -74,6 +74,8 @@ void Simulator::gather_zero_crossings() {
   std::size_t widest = 0;
   crossing_offsets_.assign(blocks.size(), 0);
   watched_offsets_.assign(blocks.size(), 0);
+  crossing_directions_.clear();
+  watched_now_.clear();
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const SystemBlock& sb = blocks[b];
     const Block& block = *sb.block;
@@ -108,6 +110,7 @@ void Simulator::gather_zero_crossings() {
 void Simulator::gather_time_events_and_major_steps() {
   const auto& blocks = system_.blocks();
   std::vector<char> stepping(blocks.size(), 0);
+  time_event_blocks_.clear();
   for (std::size_t b = 0; b < blocks.size(); ++b) {
     const Block& block = *blocks[b].block;
     if (block.has_time_events()) time_event_blocks_.push_back(static_cast<int>(b));

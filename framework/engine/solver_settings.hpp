@@ -47,6 +47,8 @@ struct SolverSettings {
   // times in a row, fails the run (Simulink's "Number of consecutive zero crossings").
   long max_consecutive_zero_crossings = 1000;
   double zero_crossing_time_tolerance = 1e-10;
+
+  bool operator==(const SolverSettings&) const = default;
 };
 
 std::string to_string(Method method);

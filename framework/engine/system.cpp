@@ -146,8 +146,10 @@ void System::take_blocks_from(System&& other) {
   if (other.parts_.execution_order != parts_.execution_order ||
       other.parts_.sample_times != parts_.sample_times)
     throw DiagramError("the execution order or the sample times change with these parameters");
-  for (std::size_t b = 0; b < parts_.blocks.size(); ++b)
+  for (std::size_t b = 0; b < parts_.blocks.size(); ++b) {
     parts_.blocks[b].block = std::move(other.parts_.blocks[b].block);
+    parts_.blocks[b].state_options = std::move(other.parts_.blocks[b].state_options);
+  }
 }
 
 }  // namespace flotilla

@@ -90,9 +90,10 @@ class System {
   std::vector<OutputStep> signal_writers() const;
 
   // Takes the blocks of `other`, a build of the same diagram with other parameter values,
-  // keeping this System's structure (buffers, offsets, execution order): what a sweep does
-  // between cases. Throws DiagramError naming the first block whose structure (type,
-  // ports, widths, feedthrough, states, sample time) differs; nothing is taken then.
+  // and their state options ("atol", "nonnegative"), keeping this System's structure
+  // (buffers, offsets, execution order): what a sweep does between cases. Throws DiagramError
+  // naming the first block whose structure (type, ports, widths, feedthrough, states, sample time)
+  // differs; nothing is taken then.
   void take_blocks_from(System&& other);
 
  private:

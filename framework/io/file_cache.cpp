@@ -22,6 +22,12 @@ const Json& FileCache::subsystem_root(const std::string& file, const SourceLocat
   return it->second;
 }
 
+const Json& FileCache::diagram_root(const std::string& file) {
+  auto it = diagrams_.find(file);
+  if (it == diagrams_.end()) it = diagrams_.emplace(file, read_diagram_file(file)).first;
+  return it->second;
+}
+
 const std::string& FileCache::canonical_path(const std::string& file) {
   auto it = canonical_.find(file);
   if (it == canonical_.end())

@@ -1,7 +1,9 @@
 #pragma once
-// What one load learns about files, so that each is found, read and checked once: the
+// What loading learns about files, so that each is found, read and checked once: the
 // subsystem files a diagram names (a chain of 1000 masses names one file 1000 times), the
 // documents parsed from them, and their canonical paths (the loader's include stack).
+// One load keeps its own; a sweep shares one among its cases (LoadOptions::files), which
+// then see the files as they were when the first case read them.
 #include <string>
 #include <unordered_map>
 
@@ -18,13 +20,16 @@ class FileCache {
                                     const SourceLocation& at);
   // The subsystem file's document, read and checked as a diagram (read_diagram_file).
   const Json& subsystem_root(const std::string& file, const SourceLocation& at);
+  // The top-level diagram file's document (read_diagram_file).
+  const Json& diagram_root(const std::string& file);
   // std::filesystem::weakly_canonical(file).
   const std::string& canonical_path(const std::string& file);
 
  private:
   // Node-based maps: the references handed out stay valid as they grow.
   std::unordered_map<std::string, std::string> paths_;  // by "including file\nname"
-  std::unordered_map<std::string, Json> roots_;
+  std::unordered_map<std::string, Json> roots_;         // subsystem files
+  std::unordered_map<std::string, Json> diagrams_;      // top-level files
   std::unordered_map<std::string, std::string> canonical_;
 };
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <set>
 
 #include "framework/engine/diagram_builder.hpp"
 #include "framework/engine/error.hpp"
@@ -41,14 +40,15 @@ struct Exports {
 
 class Loader {
  public:
-  explicit Loader(const LoadOptions& o) : options_(o), variants_(o.variants, o.style) {}
+  explicit Loader(const LoadOptions& o)
+      : options_(o), variants_(o.variants, o.style), files_(o.files ? *o.files : own_files_) {}
 
   // Loads the file at `path`, or `given` (its text already parsed) as if it were that file.
   LoadedDiagram load(const std::string& path, const Json* given = nullptr) {
     LoadedDiagram out;
     out.file = path;
     if (given != nullptr) check_diagram_keys(*given, path);
-    const Json root = given != nullptr ? *given : read_diagram_file(path);
+    const Json& root = given != nullptr ? *given : files_.diagram_root(path);
     const std::vector<std::string> declared = declared_parameter_names(root);
     for (const auto& [name, value] : options_.parameters)
       if (std::find(declared.begin(), declared.end(), name) == declared.end())
@@ -74,7 +74,7 @@ class Loader {
     out.variants = variants_.chosen();
     out.plugins = plugins_;
     out.conditions = std::move(conditions_);
-    check_against_log(out);
+    check_log_references(out);
     return out;
   }
 
@@ -396,22 +396,6 @@ class Loader {
     return solver_settings_from(Params(scope.resolve(raw, "/solver"), "/solver"));
   }
 
-  // Log references are checked once the system is built, so that a bad one is a load error;
-  // metrics and figures read logged columns, and figures name variants and their choices.
-  static void check_against_log(const LoadedDiagram& out) {
-    for (const auto& [column, reference] : out.log) {
-      try {
-        out.system.signal(reference);
-      } catch (const DiagramError& e) {
-        throw DiagramError(SourceLocation{out.file, "/log/" + column}, e.what());
-      }
-    }
-    std::set<std::string> logged{"time"};
-    for (const auto& c : resolve_log(out.system, out.log)) logged.insert(c.name);
-    check_figures_against(out.figures, out.variants, logged, {out.file, "/figures"});
-    check_metric_columns(out.metrics, logged, {out.file, "/metrics"});
-  }
-
   const LoadOptions& options_;
   DiagramBuilder builder_;
   std::vector<std::string> stack_;           // the canonical paths of the files being loaded
@@ -419,7 +403,8 @@ class Loader {
   std::vector<ConditionResult> conditions_;  // every file's, as they load
   std::int64_t blocks_ = 0;                  // the blocks declared so far (count_block)
   VariantSelector variants_;
-  FileCache files_;  // each subsystem file found, read and checked once per load
+  FileCache own_files_;  // unless the options share one: each file read and checked once
+  FileCache& files_;
 };
 
 }  // namespace

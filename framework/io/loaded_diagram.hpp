@@ -16,6 +16,8 @@
 
 namespace flotilla {
 
+class FileCache;
+
 // What a diagram may expand to, so that a file cannot make the loader run away: leaf blocks
 // (counted as the subsystem instances are expanded, refused before they are made) and
 // subsystem files nested one inside another. A formation of 20,000 vessels has 340,005
@@ -45,6 +47,9 @@ struct LoadOptions {
   std::int64_t max_blocks = kDefaultMaxBlocks;
   // How messages name `variants` and `parameters`.
   OverrideStyle style = OverrideStyle::kCommandLine;
+  // Files read, parsed and checked by earlier loads, shared with this one (a sweep's
+  // cases read each file once); nullptr: this load's own (framework/io/file_cache.hpp).
+  FileCache* files = nullptr;
 };
 
 struct VariantInfo {
@@ -69,5 +74,10 @@ struct LoadedDiagram {
   std::vector<std::string> plugins;                      // the plugin files its files load
   std::vector<ConditionResult> conditions;  // every file's, per instance, in load order
 };
+
+// Checks a loaded diagram's log against its System: every reference names a signal, and
+// the metrics and figures read logged columns (figures also name variants and their
+// choices). Throws DiagramError located at the file's /log/<column>, /metrics or /figures.
+void check_log_references(const LoadedDiagram& diagram);
 
 }  // namespace flotilla

@@ -87,8 +87,9 @@ Json to_json(const CaseResult& r) {
   Json metrics = Json::array();
   for (const auto& [name, value] : r.metrics)
     metrics.push_back({name, std::isfinite(value) ? Json(value) : Json()});
-  return {{"index", r.index}, {"completed", r.completed},       {"message", r.message},
-          {"steps", r.steps}, {"wall_seconds", r.wall_seconds}, {"metrics", metrics}};
+  return {{"index", r.index},  {"completed", r.completed},       {"message", r.message},
+          {"steps", r.steps},  {"wall_seconds", r.wall_seconds}, {"run_seconds", r.run_seconds},
+          {"metrics", metrics}};
 }
 
 CaseResult case_result_from_json(const Json& j) {
@@ -98,6 +99,7 @@ CaseResult case_result_from_json(const Json& j) {
   r.message = j.at("message").get<std::string>();
   r.steps = j.at("steps").get<long>();
   r.wall_seconds = j.at("wall_seconds").get<double>();
+  r.run_seconds = j.at("run_seconds").get<double>();
   for (const Json& m : j.at("metrics"))
     r.metrics.emplace_back(m[0].get<std::string>(), m[1].is_number()
                                                         ? m[1].get<double>()
@@ -112,6 +114,7 @@ SweepRunner::SweepRunner(const SweepSpec& spec, const SweepCase& first_case,
   // wrong here is wrong for every case (a case's own values may fail on their own).
   LoadOptions defaults;
   defaults.max_blocks = max_blocks_;
+  defaults.files = &files_;
   for (const auto& [name, choice] : first_case.variants) defaults.variants[name] = choice;
   LoadedDiagram d;
   try {
@@ -174,22 +177,23 @@ std::string SweepRunner::sweep_setting(const std::string& key) const {
   return "the sweep's " + key + " (" + spec_.file + ": /solver/" + key + ")";
 }
 
-LoadOptions SweepRunner::options_for(const SweepCase& c) const {
+LoadOptions SweepRunner::options_for(const SweepCase& c) {
   LoadOptions o;
   o.max_blocks = max_blocks_;
+  o.files = &files_;
   for (const auto& [name, choice] : c.variants) o.variants[name] = choice;
   for (const auto& [name, value] : c.parameters) o.parameters[name] = value;
   if (c.seed) o.parameters[spec_.seed_parameter] = Json(*c.seed);
   return o;
 }
 
-LoadedDiagram& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh) {
+SweepRunner::KeptBuild& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh) {
   const std::string key = variant_key(c);
   auto it = built_.find(key);
   if (it == built_.end()) {
     const SweepCase first = first_case_of(spec_, c);
     if (first.parameters == c.parameters && first.seed == c.seed)
-      return built_.emplace(key, std::move(fresh)).first->second;
+      return built_.emplace(key, KeptBuild{std::move(fresh), nullptr}).first->second;
     // Another rank may run the first case; build it here too. If its values do not load,
     // the diagram's own values with these variant choices serve instead.
     LoadedDiagram reference;
@@ -198,17 +202,19 @@ LoadedDiagram& SweepRunner::built_for(const SweepCase& c, LoadedDiagram&& fresh)
     } catch (const DiagramError&) {
       LoadOptions defaults;
       defaults.max_blocks = max_blocks_;
+      defaults.files = &files_;
       for (const auto& [name, choice] : c.variants) defaults.variants[name] = choice;
       reference = load_diagram(spec_.diagram, defaults);
     }
-    it = built_.emplace(key, std::move(reference)).first;
+    it = built_.emplace(key, KeptBuild{std::move(reference), nullptr}).first;
   }
-  it->second.system.take_blocks_from(std::move(fresh.system));
+  LoadedDiagram& kept = it->second.diagram;
+  kept.system.take_blocks_from(std::move(fresh.system));
   // What else may depend on parameters: the solver (t_final = "=20*T"), the metrics'
   // windows ("last": "=T_avg") and the log's references.
-  it->second.solver = fresh.solver;
-  it->second.metrics = std::move(fresh.metrics);
-  it->second.log = std::move(fresh.log);
+  kept.solver = fresh.solver;
+  kept.metrics = std::move(fresh.metrics);
+  kept.log = std::move(fresh.log);
   return it->second;
 }
 
@@ -217,15 +223,20 @@ CaseResult SweepRunner::run(const SweepCase& c, const RunOptions& options) {
   CaseResult result;
   result.index = c.index;
   try {
-    LoadedDiagram& d = built_for(c, load_diagram(spec_.diagram, options_for(c)));
+    KeptBuild& build = built_for(c, load_diagram(spec_.diagram, options_for(c)));
+    const LoadedDiagram& d = build.diagram;
     SolverSettings settings = d.solver;
     apply(spec_, settings);
     check_run_limits(d, settings, limits_,
                      [this](const std::string& k) { return sweep_setting(k); });
-    Simulator sim(d.system, settings);
+    if (build.simulator == nullptr)
+      build.simulator = std::make_unique<Simulator>(d.system, std::move(settings));
+    else
+      build.simulator->rebind(std::move(settings));
     MemorySink sink;
-    const RunResult run = sim.run(resolve_log(d.system, d.log), sink, options);
+    const RunResult run = build.simulator->run(resolve_log(d.system, d.log), sink, options);
     result.steps = run.stats.steps;
+    result.run_seconds = run.stats.wall_seconds;
     result.interrupted = run.status == RunResult::Status::kInterrupted;
     if (!ran_to_end(run.status)) {
       result.message = run.message;

@@ -1,12 +1,16 @@
 #pragma once
-// Runs the cases of a sweep. Every case loads and builds the diagram again with its
-// parameter values and seed; for each choice of variants the System built for its first
-// case is kept, and a later case's blocks move into it (System::take_blocks_from) only if
-// every block's structure is the same, so that the cases of one choice share one layout,
-// execution order and sample times and differ only in parameters, seeds and initial
-// states (a value that changes the structure fails its case). Each case runs in a
-// Simulator of its own (its own buffers and Jacobian pattern).
+// Runs the cases of a sweep. Every case builds the diagram's blocks again with its
+// parameter values and seed, from the files as the first load read them (one FileCache for
+// all the cases). For each choice of variants the System built for its first case and the
+// Simulator made for it are kept: a later case's blocks move into that System
+// (System::take_blocks_from) only if every block's structure is the same, and the
+// Simulator re-binds to them (Simulator::rebind), so that the cases of one choice share
+// one layout, execution order, sample times, buffers, Jacobian pattern and integrator
+// (CVODE's memory, KLU's symbolic analysis) and differ only in parameters, seeds and
+// initial states (a value that changes the structure fails its case). A case's numbers are
+// those of a run of its own: they do not depend on the cases run before it.
 #include <map>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +18,7 @@
 #include "framework/engine/run_limits.hpp"
 #include "framework/engine/run_stats.hpp"
 #include "framework/engine/simulator.hpp"
+#include "framework/io/file_cache.hpp"
 #include "framework/io/json_loader.hpp"
 #include "framework/studies/sweep_spec.hpp"
 
@@ -25,8 +30,9 @@ struct CaseResult {
   std::string message;                                  // why the case failed
   std::vector<std::pair<std::string, double>> metrics;  // flattened: "wdot_L2[vessel 1]" -> value
   long steps = 0;
-  double wall_seconds = 0.0;
-  bool interrupted = false;  // stopped by RunOptions::interrupt: not a result (not sent)
+  double wall_seconds = 0.0;  // the whole case: loading, building, running, metrics
+  double run_seconds = 0.0;   // the simulator's run (initialisation and integration)
+  bool interrupted = false;   // stopped by RunOptions::interrupt: not a result (not sent)
 };
 
 // For sending results between MPI ranks.
@@ -48,8 +54,13 @@ class SweepRunner {
   CaseResult run(const SweepCase& c, const RunOptions& options = {});
 
  private:
-  LoadOptions options_for(const SweepCase& c) const;
-  LoadedDiagram& built_for(const SweepCase& c, LoadedDiagram&& fresh);
+  // What serves the cases of one choice of variants.
+  struct KeptBuild {
+    LoadedDiagram diagram;
+    std::unique_ptr<Simulator> simulator;  // made at the first case that runs
+  };
+  LoadOptions options_for(const SweepCase& c);
+  KeptBuild& built_for(const SweepCase& c, LoadedDiagram&& fresh);
 
   // How a setting of the sweep's "solver" (or --t-final) is named in messages.
   std::string sweep_setting(const std::string& key) const;
@@ -57,7 +68,8 @@ class SweepRunner {
   const SweepSpec& spec_;
   RunLimits limits_;
   std::int64_t max_blocks_;
-  std::map<std::string, LoadedDiagram> built_;  // by the case's variant choices
+  FileCache files_;                         // every load's: each file read once
+  std::map<std::string, KeptBuild> built_;  // by the case's variant choices
 };
 
 }  // namespace flotilla

@@ -328,6 +328,34 @@ TEST(SweepRunner, ResultsDoNotDependOnWhichCasesARunnerRuns) {
   }
 }
 
+// The cases read the diagram's files once, as the runner first loaded them: files changed
+// (here: the diagram and its subsystem spoilt) during the sweep change no case, and the cases'
+// results are those of the file as it was (x(5) of the step response against its closed form).
+TEST(SweepRunner, CasesReadTheDiagramFilesOnce) {
+  const std::string dir = test::temp_dir("sweep_runner_files_once");
+  const std::string diagram = dir + "/msd.json";
+  fs::copy_file(example("mass_spring_damper"), diagram, fs::copy_options::overwrite_existing);
+  const std::string plant = dir + "/subsystems/mass_spring_damper_plant.json";
+  fs::create_directories(dir + "/subsystems");
+  fs::copy_file(test::source_dir() + "/diagrams/examples/subsystems/mass_spring_damper_plant.json",
+                plant, fs::copy_options::overwrite_existing);
+  std::ofstream(dir + "/sweep.json")
+      << R"({"diagram": "msd.json", "parameters": {"c": [0.2, 0.4]}, "solver": {"t_final": 5}})";
+  const SweepSpec spec = load_sweep(dir + "/sweep.json");
+  const std::vector<SweepCase> cases = expand_cases(spec);
+  SweepRunner runner(spec, cases.front());
+  std::ofstream(diagram, std::ios::trunc) << "{ not json";
+  std::ofstream(plant, std::ios::trunc) << "[]";
+  for (const SweepCase& c : cases) {
+    const CaseResult r = runner.run(c);
+    ASSERT_TRUE(r.completed) << r.message;
+    const double damping = c.parameters.at(0).second.get<double>();
+    EXPECT_NEAR(metric(r, "x_final"), step_response(5.0, 1.0, damping, 4.0, 1.0), 0.25e-6);
+  }
+  // A runner made now reads the spoilt file.
+  EXPECT_THROW(SweepRunner(spec, cases.front()), DiagramError);
+}
+
 TEST(SweepRunner, SolverFailureIsRecordedWithItsReasonAndQuotedInTheCsv) {
   const Sweep s = run_sweep("solver_failure", R"({
     "diagram": "escape.json",
@@ -467,6 +495,7 @@ TEST(SweepReport, CaseResultsRoundTripThroughJson) {
   r.message = "m";
   r.steps = 123;
   r.wall_seconds = 0.25;
+  r.run_seconds = 0.125;
   r.metrics = {{"a", 0.1}, {"b[vessel 1]", -2.5e-300}, {"c", std::nan("")}};
   const Json j = to_json(r);
   EXPECT_TRUE(j["metrics"][2][1].is_null());
@@ -476,6 +505,7 @@ TEST(SweepReport, CaseResultsRoundTripThroughJson) {
   EXPECT_EQ(back.message, "m");
   EXPECT_EQ(back.steps, 123);
   EXPECT_EQ(back.wall_seconds, 0.25);
+  EXPECT_EQ(back.run_seconds, 0.125);
   ASSERT_EQ(back.metrics.size(), 3u);
   EXPECT_EQ(back.metrics[0], r.metrics[0]);
   EXPECT_EQ(back.metrics[1], r.metrics[1]);  // shortest round trip: bit for bit
