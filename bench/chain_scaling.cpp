@@ -80,9 +80,9 @@ bool measure_chain_scaling(const ChainScalingOptions& options, std::ostream& out
   out << "Mass chains (`flotilla chain`: " << generators::kBlocksPerMass << " blocks per mass), "
       << options.t_final << " s each, bdf rtol 1e-6 atol 1e-8, klu; the fastest of "
       << options.repeats << " runs and of " << options.repeats
-      << " timings of the right-hand side; x 10: the ratio to the row above\n\n";
-  out << "|      N |  blocks | load [s] | steps | rhs | rhs (Jac.) | run [s] | us / step | x 10 | "
-         "us / rhs | x 10 |\n";
+      << " timings of the right-hand side; x: the ratio to the row above\n\n";
+  out << "|      N |  blocks | load [s] | steps | rhs | rhs (Jac.) | run [s] | us / step |    x | "
+         "us / rhs |    x |\n";
   out << "|-------:|--------:|---------:|------:|----:|-----------:|--------:|----------:|-----:|"
          "---------:|-----:|\n";
   for (std::size_t i = 0; i < rows.size(); ++i) {

@@ -27,6 +27,9 @@ struct MassChainSpec {
 // Sine) and kStatesPerMass N continuous states: subsystems/chain_mass.json's blocks.
 inline constexpr int kBlocksPerMass = 12;
 inline constexpr int kStatesPerMass = 2;
+inline constexpr long chain_block_count(long masses) {
+  return kBlocksPerMass * masses + 2;
+}
 
 // The largest chain written: 600,002 blocks. The loader counts each mass's seven ports too
 // (19 per mass), so this is what its default limit (--max-blocks 10^6) accepts.

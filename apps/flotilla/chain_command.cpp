@@ -27,7 +27,7 @@ int chain_command(const ChainOptions& options) {
   check_output_file(options.out, "--out");
   generators::write_mass_chain(options.spec, options.mass_subsystem, options.out);
   std::cout << "flotilla: wrote " << options.out << ": " << options.spec.masses << " masses, "
-            << generators::kBlocksPerMass * options.spec.masses + 2 << " blocks, "
+            << generators::chain_block_count(options.spec.masses) << " blocks, "
             << generators::kStatesPerMass * options.spec.masses << " states\n";
   return 0;
 }

@@ -196,7 +196,6 @@ void CvodeIntegrator::attach_linear_solver() {
       if (matrix_ == nullptr) throw Error("cvode: cannot allocate the sparse Jacobian");
       // KLU with AMD, keeping its analysis of the (fixed) pattern across re-initialisations.
       linear_solver_.reset(make_klu_keeping_analysis(y_.get(), matrix_.get(), context_.get()));
-      if (linear_solver_ == nullptr) throw Error("cvode: cannot create the KLU solver");
       check(CVodeSetLinearSolver(memory_.get(), linear_solver_.get(), matrix_.get()),
             "CVodeSetLinearSolver");
       check(CVodeSetJacFn(memory_.get(), cvode_sparse_jacobian), "CVodeSetJacFn");

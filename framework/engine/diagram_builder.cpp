@@ -53,7 +53,7 @@ void DiagramBuilder::connect(const std::string& from, const std::string& to,
 }
 
 System DiagramBuilder::build() && {
-  const Drivers drivers = resolve_connections(entries_, connections_);
+  const Drivers drivers = resolve_connections(entries_, entry_index_, connections_);
   check_unconnected_inputs(entries_, drivers);
   const Schedule order = schedule(entries_, drivers);
   return System(lay_out_buffers(entries_, drivers, order));

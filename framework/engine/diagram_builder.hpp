@@ -52,7 +52,7 @@ class DiagramBuilder {
 
  private:
   std::vector<DiagramEntry> entries_;
-  std::unordered_map<std::string, int> entry_index_;  // by name: duplicates found in O(1)
+  EntryNames entry_index_;  // by name: duplicates found in O(1), connections resolved
   std::vector<DiagramConnection> connections_;
 };
 

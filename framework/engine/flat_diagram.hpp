@@ -2,8 +2,11 @@
 // The flattened diagram as DiagramBuilder holds it between add() and the stages of
 // build(): the leaf blocks and subsystem ports in the order they were added, the
 // connections as written, and ports addressed by index (PortId) once resolved.
+#include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
+#include <unordered_map>
 #include <vector>
 
 #include "framework/engine/block.hpp"
@@ -38,6 +41,14 @@ struct PortId {
 
 // drivers[entry][input]: the output port that feeds that input (entry -1 while unconnected).
 using Drivers = std::vector<std::vector<PortId>>;
+
+// The entries' indices by name; a name is found from a view of a reference
+// ("block.port") without copying it.
+struct EntryNameHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
+};
+using EntryNames = std::unordered_map<std::string, int, EntryNameHash, std::equal_to<>>;
 
 // "block.port" for an output (output = true) or an input port.
 std::string port_label(const std::vector<DiagramEntry>& entries, PortId id, bool output);

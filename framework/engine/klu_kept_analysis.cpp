@@ -4,7 +4,10 @@
 #include <sunmatrix/sunmatrix_sparse.h>
 
 #include <new>
+#include <string>
 #include <utility>
+
+#include "framework/engine/error.hpp"
 
 namespace flotilla {
 
@@ -91,21 +94,20 @@ int free_solver(SUNLinearSolver s) {
 
 SUNLinearSolver make_klu_keeping_analysis(N_Vector y, SUNMatrix matrix, SUNContext context) {
   SUNLinearSolver klu = SUNLinSol_KLU(y, matrix, context);
-  if (klu == nullptr) return nullptr;
+  if (klu == nullptr) throw Error("cvode: SUNLinSol_KLU failed: cannot create the KLU solver");
   // AMD on A + A^T (KLU's own default; SUNDIALS' is COLAMD): the vessel's Jacobian is
   // an arrow (many weights, each coupled to a few velocities), which AMD factors with
   // little fill; COLAMD gives 6x the fill and 15x the refactorisation time here.
-  SUNLinearSolver s = SUNLinSolNewEmpty(context);
-  if (s == nullptr || SUNLinSol_KLUSetOrdering(klu, 0) != SUNLS_SUCCESS) {
+  const int ordering = SUNLinSol_KLUSetOrdering(klu, 0);
+  SUNLinearSolver s = ordering == SUNLS_SUCCESS ? SUNLinSolNewEmpty(context) : nullptr;
+  if (s != nullptr) s->content = new (std::nothrow) KeptAnalysis{klu, 0};
+  if (s == nullptr || s->content == nullptr) {
     SUNLinSolFree(klu);
     SUNLinSolFreeEmpty(s);
-    return nullptr;
-  }
-  s->content = new (std::nothrow) KeptAnalysis{klu, 0};
-  if (s->content == nullptr) {
-    SUNLinSolFree(klu);
-    SUNLinSolFreeEmpty(s);
-    return nullptr;
+    throw Error(ordering != SUNLS_SUCCESS
+                    ? "cvode: SUNLinSol_KLUSetOrdering failed (flag " + std::to_string(ordering) +
+                          ")"
+                    : std::string("cvode: cannot allocate the KLU solver's wrapper"));
   }
   s->ops->gettype = get_type;
   s->ops->getid = get_id;

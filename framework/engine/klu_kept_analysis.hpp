@@ -16,8 +16,8 @@ struct _SUNContext;
 
 namespace flotilla {
 
-// A KLU solver (AMD ordering) for the CSC matrix `matrix`; nullptr if SUNDIALS cannot
-// make one. Freed by SUNLinSolFree like any SUNDIALS solver.
+// A KLU solver (AMD ordering) for the CSC matrix `matrix`; throws Error naming the
+// SUNDIALS call that failed. Freed by SUNLinSolFree like any SUNDIALS solver.
 _generic_SUNLinearSolver* make_klu_keeping_analysis(_generic_N_Vector* y,
                                                     _generic_SUNMatrix* matrix,
                                                     _SUNContext* context);

@@ -21,27 +21,21 @@ std::vector<std::string> names_of(const Ports& ports) {
 // The entries by name.
 class EntryIndex {
  public:
-  explicit EntryIndex(const std::vector<DiagramEntry>& entries) : entries_(entries) {
-    for (std::size_t i = 0; i < entries.size(); ++i)
-      index_.emplace(entries[i].name, static_cast<int>(i));
-  }
+  EntryIndex(const std::vector<DiagramEntry>& entries, const EntryNames& names)
+      : entries_(entries), names_(names) {}
 
   // Resolves "block.port" (or "block" for a block with one port of that direction) to
   // a port of the given direction.
   PortId resolve(const std::string& ref, bool output, const SourceLocation& origin) const;
 
  private:
-  // Throws the error for a reference whose block exists but whose port does not.
-  [[noreturn]] void fail(const std::string& ref, bool output, const SourceLocation& origin,
-                         const Block& b) const;
+  // Throws the error for a reference whose block exists but whose port does not (`dot`:
+  // where the reference's port begins, npos if it names none).
+  [[noreturn]] void fail(const std::string& ref, std::size_t dot, bool output,
+                         const SourceLocation& origin, const Block& b) const;
 
-  // Heterogeneous lookup: a block's name is found from a view of the reference.
-  struct NameHash {
-    using is_transparent = void;
-    std::size_t operator()(std::string_view s) const { return std::hash<std::string_view>{}(s); }
-  };
   const std::vector<DiagramEntry>& entries_;
-  std::unordered_map<std::string, int, NameHash, std::equal_to<>> index_;
+  const EntryNames& names_;
 };
 
 PortId EntryIndex::resolve(const std::string& ref, bool output,
@@ -49,8 +43,8 @@ PortId EntryIndex::resolve(const std::string& ref, bool output,
   const auto dot = ref.rfind('.');
   const std::string_view block_name =
       dot == std::string::npos ? std::string_view(ref) : std::string_view(ref).substr(0, dot);
-  auto it = index_.find(block_name);
-  if (it == index_.end())
+  auto it = names_.find(block_name);
+  if (it == names_.end())
     throw DiagramError(located_error(
         origin, "unknown block '" + shown(std::string(block_name)) + "' in '" + shown(ref) + "'"));
   const Block& b = *entries_[it->second].block;
@@ -63,13 +57,12 @@ PortId EntryIndex::resolve(const std::string& ref, bool output,
     return -1;
   };
   const int k = output ? find(b.output_ports()) : find(b.input_ports());
-  if (k < 0) fail(ref, output, origin, b);
+  if (k < 0) fail(ref, dot, output, origin, b);
   return {it->second, k};
 }
 
-void EntryIndex::fail(const std::string& ref, bool output, const SourceLocation& origin,
-                      const Block& b) const {
-  const auto dot = ref.rfind('.');
+void EntryIndex::fail(const std::string& ref, std::size_t dot, bool output,
+                      const SourceLocation& origin, const Block& b) const {
   const std::string block_name = dot == std::string::npos ? ref : ref.substr(0, dot);
   const auto outs = names_of(b.output_ports());
   const auto ins = names_of(b.input_ports());
@@ -95,9 +88,9 @@ void EntryIndex::fail(const std::string& ref, bool output, const SourceLocation&
 
 }  // namespace
 
-Drivers resolve_connections(const std::vector<DiagramEntry>& entries,
+Drivers resolve_connections(const std::vector<DiagramEntry>& entries, const EntryNames& names,
                             const std::vector<DiagramConnection>& connections) {
-  const EntryIndex index(entries);
+  const EntryIndex index(entries, names);
   Drivers drivers(entries.size());
   // Which connection drives each input, for the error of an input connected twice.
   std::vector<std::vector<const DiagramConnection*>> driven_by(entries.size());

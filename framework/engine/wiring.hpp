@@ -8,11 +8,11 @@
 
 namespace flotilla {
 
-// Stage 1: which output drives each input, from the connections in order. Throws
-// DiagramError for an unknown block or port, a width mismatch or an input connected
-// twice (at the first connection that does it). Inputs no connection reaches keep
-// entry -1.
-Drivers resolve_connections(const std::vector<DiagramEntry>& entries,
+// Stage 1: which output drives each input, from the connections in order (`names`: the
+// entries' indices by name, as DiagramBuilder::add kept them). Throws DiagramError for an
+// unknown block or port, a width mismatch or an input connected twice (at the first
+// connection that does it). Inputs no connection reaches keep entry -1.
+Drivers resolve_connections(const std::vector<DiagramEntry>& entries, const EntryNames& names,
                             const std::vector<DiagramConnection>& connections);
 
 // Stage 2: throws DiagramError naming the first input (in the order of the entries and

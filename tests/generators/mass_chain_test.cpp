@@ -146,8 +146,7 @@ TEST(MassChainGenerator, WrittenChainsBuildTwelveBlocksAndTwoStatesPerMass) {
     const std::string file = dir + "/chain" + std::to_string(n) + ".json";
     write_mass_chain(spec, mass_json(), file);
     const LoadedDiagram d = load_diagram(file);
-    EXPECT_EQ(d.system.blocks().size(),
-              static_cast<std::size_t>(generators::kBlocksPerMass * n + 2))
+    EXPECT_EQ(d.system.blocks().size(), static_cast<std::size_t>(generators::chain_block_count(n)))
         << n;
     EXPECT_EQ(d.system.state_size(), generators::kStatesPerMass * n);
   }
