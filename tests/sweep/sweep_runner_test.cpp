@@ -395,6 +395,27 @@ TEST(SweepRunner, SolverFailureIsRecordedWithItsReasonAndQuotedInTheCsv) {
   EXPECT_EQ(summary["groups"][2]["metrics"]["x_final"]["std"], 0.0);  // one case
 }
 
+// The case after a solver failure re-uses the failed case's simulator and integrator (its
+// CVODE memory, after the failure; KLU's analysis): its numbers are those of a runner that
+// runs it alone, with each linear solver.
+TEST(SweepRunner, ACaseAfterAFailedOneIsAsIfRunAlone) {
+  for (const std::string solver : {"dense", "klu", "krylov"}) {
+    const Sweep s = run_sweep("after_failure_" + solver, R"({
+      "diagram": "escape.json",
+      "parameters": {"x0": [0.25, 1, 0.1]},
+      "solver": {"linear_solver": ")" + solver + R"("}
+    })",
+                              {{"escape.json", kEscape}});
+    ASSERT_EQ(s.results.size(), 3u);
+    ASSERT_FALSE(s.results[1].completed) << solver;
+    SweepRunner alone(s.spec, s.cases.front());
+    const CaseResult r = alone.run(s.cases[2]);
+    ASSERT_TRUE(r.completed) << solver << ": " << r.message;
+    EXPECT_EQ(r.metrics, s.results[2].metrics) << solver;  // to the bit
+    EXPECT_EQ(r.steps, s.results[2].steps) << solver;
+  }
+}
+
 // A metric window may depend on a parameter: each case uses its own ("last": W).
 TEST(SweepRunner, MetricWindowsFollowTheCaseParameters) {
   const char* ramp = R"({
