@@ -11,8 +11,8 @@
 namespace flotilla {
 
 // One output computation: block->outputs(*context), or block->output(*context, port).
-// It holds the System's Block: a System whose blocks are replaced (take_blocks_from, in a
-// sweep) needs a new Simulator.
+// It holds the System's Block: after the System's blocks are replaced (take_blocks_from,
+// in a sweep), Simulator::rebind points the calls at the new ones.
 struct StepCall {
   const Block* block = nullptr;
   const Context* context = nullptr;
