@@ -57,12 +57,12 @@ if(FLOTILLA_WERROR)
   target_compile_options(flotilla_warnings INTERFACE -Werror)
 endif()
 
-# Unity builds of the libraries and programs (16 sources per translation unit): their
-# sources share heavy headers (Eigen, nlohmann json, the registry), which a batch parses
-# and instantiates once; a block's 28-line file otherwise takes 4 s, nearly all of it
-# headers. The tests stay one file per translation unit: their file-local helpers and
-# constants share names across files.
-option(FLOTILLA_UNITY_BUILD "Build the libraries and programs as unity builds" ON)
+# Unity builds of the libraries, programs and tests (16 sources per translation unit): their
+# sources share heavy headers (Eigen, nlohmann json, the registry, GoogleTest), which a batch
+# parses and instantiates once; a block's 28-line file otherwise takes 4 s, nearly all of it
+# headers. Each test file keeps its file-local names in a namespace of its own
+# (tests/CMakeLists.txt).
+option(FLOTILLA_UNITY_BUILD "Build the libraries, programs and tests as unity builds" ON)
 function(flotilla_unity_build)
   if(FLOTILLA_UNITY_BUILD)
     set_target_properties(${ARGN} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)

@@ -4,6 +4,10 @@ include(GoogleTest)
 file(GLOB_RECURSE FLOTILLA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 file(GLOB FLOTILLA_TEST_SUPPORT CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
 add_executable(flotilla_tests ${FLOTILLA_TEST_SOURCES} ${FLOTILLA_TEST_SUPPORT})
+# A unity build, as the libraries' (16 test files per translation unit): each test file keeps
+# its file-local names in a namespace of its own, named after the file (tests/blocks/
+# relay_test.cpp: flotilla::relay_test), so that the files batched together do not clash.
+flotilla_unity_build(flotilla_tests)
 target_link_libraries(flotilla_tests PRIVATE flotilla_blocks flotilla_testing flotilla_framework
                       GTest::gtest_main flotilla_warnings)
 target_include_directories(flotilla_tests PRIVATE ${PROJECT_SOURCE_DIR})

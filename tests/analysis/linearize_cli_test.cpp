@@ -11,7 +11,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::linearize_cli_test {
 namespace {
 
 using nlohmann::json;
@@ -149,4 +149,4 @@ TEST(LinearizeCli, AFailedRequestKeepsThePreviousOutput) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::linearize_cli_test

@@ -14,7 +14,7 @@
 #include "framework/studies/linearize_diagram.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::linearize_test {
 namespace {
 
 Eigen::MatrixXd dense(const SparseMatrix& m) {
@@ -353,4 +353,4 @@ TEST(Linearize, ANonFiniteRightHandSideAtThePointIsASolverError) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::linearize_test

@@ -11,7 +11,7 @@
 #include "framework/studies/saved_state.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::saved_state_test {
 namespace {
 
 using nlohmann::json;
@@ -130,4 +130,4 @@ TEST(SavedState, TheCommandLineRefusesBothAStateAndTimesAndABadPath) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::saved_state_test

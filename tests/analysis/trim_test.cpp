@@ -17,7 +17,7 @@
 #include "framework/studies/trim.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::trim_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -25,12 +25,10 @@ constexpr double kMgl = 9.81;  // m g l
 constexpr double kTau = 4.905;
 constexpr double kDamping = 0.5;
 
-std::string example(const std::string& name) {
-  return test::source_dir() + "/diagrams/examples/" + name + ".json";
-}
+using test::example_diagram;
 
 TrimResult trim_example(const std::string& name, const TrimRequest& request = {}) {
-  const LoadedDiagram d = load_diagram(example(name));
+  const LoadedDiagram d = load_diagram(example_diagram(name));
   return trim(d, d.solver, request);
 }
 
@@ -146,7 +144,7 @@ TEST(Trim, GuessOfAnInputPerturbation) {
 
 // One Newton iteration is not enough from rest: KIN_MAXITER_REACHED, a SolverError.
 TEST(Trim, IterationLimitIsASolverError) {
-  const LoadedDiagram d = load_diagram(example("pendulum_torque"));
+  const LoadedDiagram d = load_diagram(example_diagram("pendulum_torque"));
   TrimRequest request;
   request.max_iterations = 1;
   const std::string message = error_of<SolverError>(d, request);
@@ -173,7 +171,7 @@ TEST(Trim, FixedOutputFindsStateAndInput) {
 
 // A state fixed without an input: 1 unknown for 2 equations.
 TEST(Trim, NonSquareRequestIsRefused) {
-  const LoadedDiagram d = load_diagram(example("pendulum_torque"));
+  const LoadedDiagram d = load_diagram(example_diagram("pendulum_torque"));
   TrimRequest request;
   request.fixes = {"theta[0]=0.5"};
   const std::string message = error_of<DiagramError>(d, request);
@@ -198,7 +196,7 @@ TEST(Trim, NoEquilibriumIsASolverError) {
 
 // Bad --fix and --guess values name the option and what was expected.
 TEST(Trim, BadFixesAndGuessesAreRefused) {
-  const LoadedDiagram d = load_diagram(example("pendulum_torque"));
+  const LoadedDiagram d = load_diagram(example_diagram("pendulum_torque"));
   const auto fix_error = [&d](const std::string& fix) {
     TrimRequest request;
     request.fixes = {fix};
@@ -321,4 +319,4 @@ TEST(TrimCli, FailureExitsWithTwoAndKeepsThePreviousOutput) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::trim_test

@@ -16,7 +16,7 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::bench {
+namespace flotilla::bench::baseline_equivalence_test {
 namespace {
 
 using Baseline = FormationBaseline;
@@ -265,4 +265,4 @@ TEST(BaselineEquivalence, SameTrajectoriesOnEveryRow) {
 }
 
 }  // namespace
-}  // namespace flotilla::bench
+}  // namespace flotilla::bench::baseline_equivalence_test

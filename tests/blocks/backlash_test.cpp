@@ -13,7 +13,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/event_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::backlash_test {
 namespace {
 
 using testing::BlockHarness;
@@ -194,4 +194,4 @@ TEST(Backlash, DisengagementAtTheExtremumThenTheDownwardEngagement) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::backlash_test

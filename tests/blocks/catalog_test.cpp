@@ -17,7 +17,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::catalog_test {
 namespace {
 
 using testing::make_block;
@@ -284,4 +284,4 @@ TEST(BlockCatalog, DocumentedRequiredParametersAreRequired) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::catalog_test

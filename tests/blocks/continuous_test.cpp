@@ -10,7 +10,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::continuous_test {
 namespace {
 
 using testing::BlockHarness;
@@ -266,4 +266,4 @@ TEST(Quadrature, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::continuous_test

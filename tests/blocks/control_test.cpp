@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "blocks/control/neighbor_feedforward.hpp"
@@ -16,7 +17,7 @@
 #include "models/rotation.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::control_test {
 namespace {
 
 using Eigen::Vector3d;
@@ -270,7 +271,7 @@ TEST(NeighborFeedforward, VesselTwoRotatesTheLeadersVelocity) {
 TEST(NeighborFeedforward, TwoNeighboursAndTheLeader) {
   Eigen::VectorXd a(2);
   a << 0.5, 2.0;
-  blocks::NeighborFeedforward block(a, 1.5);
+  blocks::NeighborFeedforward block(std::move(a), 1.5);
   EXPECT_EQ(block.input_ports()[1].width, 6);
   EXPECT_EQ(block.input_ports()[2].width, 6);
   const double psi = 1.9, psij = -0.7, psik = 0.35;
@@ -345,4 +346,4 @@ TEST(VirtualLaw, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::control_test

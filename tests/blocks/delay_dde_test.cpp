@@ -15,7 +15,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/event_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::delay_dde_test {
 namespace {
 
 using testing::make_block;
@@ -192,4 +192,4 @@ TEST(TransportDelayDiagram, DelayedStepAndRampMatchTheClosedForms) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::delay_dde_test

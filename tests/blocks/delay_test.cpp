@@ -10,7 +10,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/discrete_run.hpp"
 
-namespace flotilla {
+namespace flotilla::delay_test {
 namespace {
 
 using testing::make_block;
@@ -84,4 +84,4 @@ TEST(Delay, RejectsBadLengths) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::delay_test

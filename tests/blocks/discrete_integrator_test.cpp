@@ -9,7 +9,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/discrete_run.hpp"
 
-namespace flotilla {
+namespace flotilla::discrete_integrator_test {
 namespace {
 
 using testing::make_block;
@@ -115,4 +115,4 @@ TEST(DiscreteIntegrator, RejectsBadParameters) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::discrete_integrator_test

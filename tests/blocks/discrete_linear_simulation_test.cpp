@@ -12,7 +12,7 @@
 #include "framework/engine/simulator.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::discrete_linear_simulation_test {
 namespace {
 
 using testing::make_block;
@@ -87,4 +87,4 @@ TEST(DiscreteLinearSimulation, DiscretePidOnAContinuousPlantMatchesTheHoldRecurr
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::discrete_linear_simulation_test

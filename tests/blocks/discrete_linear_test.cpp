@@ -14,7 +14,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/discrete_run.hpp"
 
-namespace flotilla {
+namespace flotilla::discrete_linear_test {
 namespace {
 
 using testing::impulse;
@@ -222,4 +222,4 @@ TEST(DiscreteFilter, RejectsBadCoefficients) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::discrete_linear_test

@@ -12,7 +12,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/discrete_run.hpp"
 
-namespace flotilla {
+namespace flotilla::discrete_pid_test {
 namespace {
 
 using testing::make_block;
@@ -191,4 +191,4 @@ TEST(DiscretePID, RejectsBadParameters) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::discrete_pid_test

@@ -13,7 +13,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::discrete_test {
 namespace {
 
 using testing::BlockHarness;
@@ -228,4 +228,4 @@ TEST(DiscreteStateSpace, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::discrete_test

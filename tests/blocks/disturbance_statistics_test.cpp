@@ -10,7 +10,7 @@
 #include "framework/engine/simulator.hpp"
 #include "models/gauss_markov.hpp"
 
-namespace flotilla {
+namespace flotilla::disturbance_statistics_test {
 namespace {
 
 TEST(OceanDisturbance, StationaryStatisticsOfB) {
@@ -56,4 +56,4 @@ TEST(OceanDisturbance, StationaryStatisticsOfB) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::disturbance_statistics_test

@@ -8,7 +8,7 @@
 #include "framework/engine/parameters_in_scope.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::fcn_errors_test {
 namespace {
 
 using testing::make_block;
@@ -148,4 +148,4 @@ TEST(FcnErrors, AParameterThatFailsToEvaluateReportsItsOwnError) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::fcn_errors_test

@@ -16,7 +16,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::fcn_test {
 namespace {
 
 using testing::BlockHarness;
@@ -315,4 +315,4 @@ TEST(Fcn, LongChainsCompileWithoutRecursion) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::fcn_test

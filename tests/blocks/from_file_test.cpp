@@ -13,7 +13,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/source_diagram_util.hpp"
 
-namespace flotilla {
+namespace flotilla::from_file_test {
 namespace {
 
 using testing::BlockHarness;
@@ -369,4 +369,4 @@ TEST_F(FromFile, OutsideErrorFailsTheRunNamingTheBlock) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::from_file_test

@@ -17,7 +17,7 @@
 #include "tests/blocks/event_test_util.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::integrator_events_test {
 namespace {
 
 using testing::BlockHarness;
@@ -366,4 +366,4 @@ TEST(IntegratorEvents, BouncingBallFromTwoIntegratorsMatchesTheClosedForm) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::integrator_events_test

@@ -12,7 +12,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::kinetic_law_test {
 namespace {
 
 using Eigen::Vector3d;
@@ -240,4 +240,4 @@ TEST(StatePredictor, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::kinetic_law_test

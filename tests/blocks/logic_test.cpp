@@ -11,7 +11,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::logic_test {
 namespace {
 
 using testing::BlockHarness;
@@ -176,4 +176,4 @@ TEST(LogicalOperator, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::logic_test

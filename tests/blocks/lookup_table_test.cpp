@@ -13,7 +13,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/diagram_run_util.hpp"
 
-namespace flotilla {
+namespace flotilla::lookup_table_test {
 namespace {
 
 using testing::BlockHarness;
@@ -349,4 +349,4 @@ TEST(LookupTablesInADiagram, IntegralsOfTabulatedFunctions) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::lookup_table_test

@@ -13,7 +13,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::marine_signals_test {
 namespace {
 
 using testing::BlockHarness;
@@ -285,4 +285,4 @@ TEST(FormationMetrics, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::marine_signals_test

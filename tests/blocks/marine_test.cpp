@@ -11,21 +11,26 @@
 #include "framework/testing/block_harness.hpp"
 #include "models/cybership2.hpp"
 #include "tests/blocks/block_test_util.hpp"
+#include "tests/support/cybership2_paper.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::marine_test {
 namespace {
 
 using testing::BlockHarness;
 using testing::make_block;
 using testing::nan_vector;
 
-// A test point: psi not 0, every velocity component nonzero and of mixed signs.
-constexpr double kPsi = 0.7;
-const Eigen::Vector3d kNu(0.4, -0.25, 0.3);
+// The paper's test point, R(psi), C(nu) and D(nu) (tests/support/cybership2_paper.hpp).
+using test::kNu;
+using test::kPsi;
+using test::kTauW;
+using test::paper_coriolis;
+using test::paper_damping;
+using test::rotation_by_hand;
+
 const Eigen::Vector3d kEta(1.5, -2.0, kPsi);
 const Eigen::Vector3d kTau(2.0, -1.5, 0.35);
-const Eigen::Vector3d kTauW(0.8, -0.6, 0.15);
 
 Json paper_model_json() {
   std::ifstream in(test::source_dir() + "/models/cybership2.json");
@@ -36,35 +41,11 @@ models::VesselModel paper_model() {
   return models::load_vessel_model(test::source_dir() + "/models/cybership2.json");
 }
 
-Eigen::Matrix3d rotation_by_hand(double psi) {
-  const double c = std::cos(psi), s = std::sin(psi);
-  Eigen::Matrix3d R;
-  R << c, -s, 0, s, c, 0, 0, 0, 1;
-  return R;
-}
-
-// M, C(nu) and D(nu) as printed in docs/scenario.md, section 1.
+// M as printed in docs/scenario.md, section 1.
 Eigen::Matrix3d paper_mass() {
   Eigen::Matrix3d M;
   M << 25.8, 0, 0, 0, 33.8, 1.0948, 0, 1.0948, 2.76;
   return M;
-}
-
-Eigen::Matrix3d paper_coriolis(const Eigen::Vector3d& nu) {
-  const double c13 = -33.8 * nu[1] - 1.0948 * nu[2];
-  const double c23 = 25.8 * nu[0];
-  Eigen::Matrix3d C;
-  C << 0, 0, c13, 0, 0, c23, -c13, -c23, 0;
-  return C;
-}
-
-Eigen::Matrix3d paper_damping(const Eigen::Vector3d& nu) {
-  const double u = nu[0], v = std::abs(nu[1]), r = std::abs(nu[2]);
-  Eigen::Matrix3d D;
-  D << 0.72 + 1.33 * std::abs(u) + 5.87 * u * u, 0, 0,                //
-      0, 0.8896 + 36.5 * v + 0.805 * r, 7.25 + 0.845 * v + 3.45 * r,  //
-      0, 0.0313 + 3.96 * v + 0.130 * r, 1.90 - 0.080 * v + 0.75 * r;
-  return D;
 }
 
 // ---- Kinematics3Dof -------------------------------------------------------------------------
@@ -241,4 +222,4 @@ TEST(Kinetics3Dof, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::marine_test

@@ -15,7 +15,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/diagram_run_util.hpp"
 
-namespace flotilla {
+namespace flotilla::math_functions_test {
 namespace {
 
 using testing::BlockHarness;
@@ -453,4 +453,4 @@ TEST(MathBlocksInADiagram, ADivisionByZeroFailsTheRunWhereItHappens) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::math_functions_test

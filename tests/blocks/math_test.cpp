@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <utility>
 
 #include "blocks/generic/demux.hpp"
 #include "blocks/generic/gain.hpp"
@@ -13,7 +14,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::math_test {
 namespace {
 
 using testing::BlockHarness;
@@ -24,7 +25,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 TEST(Gain, MatrixGain) {
   Eigen::MatrixXd K(2, 3);
   K << 1.0, 2.0, -1.0, 0.5, -3.0, 4.0;
-  blocks::Gain block(K);
+  blocks::Gain block(std::move(K));
   EXPECT_EQ(block.input_ports()[0].width, 3);
   EXPECT_EQ(block.output_ports()[0].width, 2);
   EXPECT_TRUE(testing::has_feedthrough(block.output_ports()[0]));
@@ -309,4 +310,4 @@ TEST(Saturation, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::math_test

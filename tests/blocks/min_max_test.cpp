@@ -11,7 +11,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::min_max_test {
 namespace {
 
 using testing::BlockHarness;
@@ -82,4 +82,4 @@ TEST(MinMax, ParameterErrors) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::min_max_test

@@ -10,7 +10,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::neural_test {
 namespace {
 
 using Eigen::Vector3d;
@@ -288,4 +288,4 @@ TEST(AdaptiveWeights, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::neural_test

@@ -12,7 +12,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::noise_test {
 namespace {
 
 using testing::BlockHarness;
@@ -269,4 +269,4 @@ TEST(BandLimitedWhiteNoise, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::noise_test

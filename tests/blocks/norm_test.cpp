@@ -5,7 +5,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::norm_test {
 namespace {
 
 using testing::BlockHarness;
@@ -44,4 +44,4 @@ TEST(Norm, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::norm_test

@@ -13,7 +13,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/linear_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::pid_clamping_test {
 namespace {
 
 using testing::make_block;
@@ -248,4 +248,4 @@ TEST(PidClamping, RejectsKbAndANeedsLimit) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::pid_clamping_test

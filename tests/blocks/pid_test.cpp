@@ -17,7 +17,7 @@
 #include "tests/blocks/linear_test_util.hpp"
 #include "tests/blocks/pid_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::pid_test {
 namespace {
 
 using testing::make_block;
@@ -294,4 +294,4 @@ TEST(Pid, InitialConditionsAreTheIntegratorAndFilterStates) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::pid_test

@@ -17,7 +17,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::position_test {
 namespace {
 
 using Eigen::Vector3d;
@@ -306,4 +306,4 @@ TEST(PositionVirtualLaw, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::position_test

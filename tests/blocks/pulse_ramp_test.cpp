@@ -9,7 +9,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::pulse_ramp_test {
 namespace {
 
 using testing::BlockHarness;
@@ -114,4 +114,4 @@ TEST(Ramp, RegistryAndErrors) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::pulse_ramp_test

@@ -10,7 +10,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::quantizer_test {
 namespace {
 
 using testing::BlockHarness;
@@ -85,4 +85,4 @@ TEST(Quantizer, ParametersAndRegistry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::quantizer_test

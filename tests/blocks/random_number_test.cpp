@@ -12,7 +12,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/source_diagram_util.hpp"
 
-namespace flotilla {
+namespace flotilla::random_number_test {
 namespace {
 
 using testing::BlockHarness;
@@ -177,4 +177,4 @@ TEST(RandomNumber, RejectsBadParameters) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::random_number_test

@@ -13,7 +13,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/event_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::rate_limiter_test {
 namespace {
 
 using testing::BlockHarness;
@@ -139,4 +139,4 @@ TEST(RateLimiter, RampInADiagramMatchesTheClosedForm) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::rate_limiter_test

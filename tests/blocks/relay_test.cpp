@@ -10,7 +10,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::relay_test {
 namespace {
 
 using testing::BlockHarness;
@@ -217,4 +217,4 @@ TEST(HitCrossing, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::relay_test

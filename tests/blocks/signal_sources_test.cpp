@@ -13,7 +13,7 @@
 #include "tests/blocks/block_test_util.hpp"
 #include "tests/blocks/source_diagram_util.hpp"
 
-namespace flotilla {
+namespace flotilla::signal_sources_test {
 namespace {
 
 using testing::BlockHarness;
@@ -215,4 +215,4 @@ TEST(SignalGenerator, SawtoothIntegral) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::signal_sources_test

@@ -11,7 +11,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::sources_test {
 namespace {
 
 using testing::BlockHarness;
@@ -189,4 +189,4 @@ TEST(Clock, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::sources_test

@@ -10,7 +10,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::switch_test {
 namespace {
 
 using testing::BlockHarness;
@@ -282,4 +282,4 @@ TEST(MultiportSwitch, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::switch_test

@@ -15,7 +15,7 @@
 #include "framework/studies/run_directory.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::switching_diagrams_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -261,4 +261,4 @@ TEST(SwitchingDiagrams, StopThroughTheCommandLine) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::switching_diagrams_test

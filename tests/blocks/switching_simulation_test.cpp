@@ -17,7 +17,7 @@
 #include "framework/studies/run_directory.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::switching_simulation_test {
 namespace {
 
 using std::numbers::pi;
@@ -183,4 +183,4 @@ TEST(SwitchingSimulation, MinMaxOverTheElementsOfOneInput) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::switching_simulation_test

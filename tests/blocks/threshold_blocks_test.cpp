@@ -15,7 +15,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::threshold_blocks_test {
 namespace {
 
 using testing::BlockHarness;
@@ -247,4 +247,4 @@ TEST(CoulombViscousFriction, Registry) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::threshold_blocks_test

@@ -15,7 +15,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/linear_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::transfer_function_test {
 namespace {
 
 using blocks::TransferFunction;
@@ -299,4 +299,4 @@ TEST(Derivative, RejectsBadTimeConstants) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::transfer_function_test

@@ -12,7 +12,7 @@
 #include "framework/testing/block_harness.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::transport_delay_test {
 namespace {
 
 using blocks::DelayOptions;
@@ -342,4 +342,4 @@ TEST(VariableTransportDelay, RejectsBadParameters) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::transport_delay_test

@@ -9,7 +9,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::bouncing_ball_example_test {
 namespace {
 
 constexpr double kH0 = 10.0, kG = 9.81, kE = 0.8;
@@ -64,4 +64,4 @@ TEST(BouncingBallExample, WithoutDetectionTheBouncesAreLate) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::bouncing_ball_example_test

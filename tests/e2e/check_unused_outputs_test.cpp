@@ -7,7 +7,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::check_unused_outputs_test {
 namespace {
 
 // A diagram with a Sine feeding an Integrator and `extra` blocks, connections and log.
@@ -79,4 +79,4 @@ TEST(CheckUnusedOutputs, ThroughSubsystemPorts) {
 }
 
 }  // namespace
-}  // namespace flotilla::test
+}  // namespace flotilla::test::check_unused_outputs_test

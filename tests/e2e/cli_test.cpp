@@ -8,7 +8,7 @@
 #include "framework/engine/registry.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::cli_test {
 namespace {
 
 class EveryDiagram : public ::testing::TestWithParam<std::string> {};
@@ -126,4 +126,4 @@ TEST(Cli, FiguresOfAFolderWithAQuoteAndASemicolon) {
   EXPECT_FALSE(std::filesystem::exists(out + "/figures/pwned"));
 }
 
-}  // namespace flotilla::test
+}  // namespace flotilla::test::cli_test

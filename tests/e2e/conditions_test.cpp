@@ -15,7 +15,7 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::conditions_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -166,4 +166,4 @@ TEST(Conditions, CheckAndRunPrintThemAndRunJsonRecordsThem) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::conditions_test

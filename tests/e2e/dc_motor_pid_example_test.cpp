@@ -16,7 +16,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::dc_motor_pid_example_test {
 namespace {
 
 constexpr double J = 0.01, b = 0.1, K = 0.01, R = 1.0, L = 0.5;
@@ -143,4 +143,4 @@ TEST(DcMotorPidExample, ClampingReleasesAfterDesaturationAndSettlesOnTheReferenc
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::dc_motor_pid_example_test

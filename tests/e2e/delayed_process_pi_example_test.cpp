@@ -16,7 +16,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::delayed_process_pi_example_test {
 namespace {
 
 constexpr double kK = 2.0, kT = 5.0, kTheta = 2.0, kKp = 0.625, kKi = 0.125;
@@ -176,4 +176,4 @@ TEST(DelayedProcessSmithExample, IsTheDelayFreeLoopDelayed) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::delayed_process_pi_example_test

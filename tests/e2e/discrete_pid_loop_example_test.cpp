@@ -13,7 +13,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::discrete_pid_loop_example_test {
 namespace {
 
 constexpr double kSampleTime = 0.1, kTau = 1.0, kP = 3.0, kI = 10.0, kD = 0.05, kN = 20.0,
@@ -56,4 +56,4 @@ TEST(DiscretePidLoopExample, MatchesTheZeroOrderHoldRecurrence) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::discrete_pid_loop_example_test

@@ -9,12 +9,10 @@
 #include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::examples_test {
 namespace {
 
-std::string example(const std::string& name) {
-  return test::source_dir() + "/diagrams/examples/" + name + ".json";
-}
+using test::example_diagram;
 
 struct Outcome {
   MemorySink sink;
@@ -34,7 +32,7 @@ class MassSpringDamper : public ::testing::TestWithParam<std::string> {};
 
 // BDF dense, BDF Krylov, BDF KLU and Adams all reproduce the step response to 1e-6 of its scale.
 TEST_P(MassSpringDamper, StepResponseMatchesTheClosedForm) {
-  LoadedDiagram d = load_diagram(example("mass_spring_damper"));
+  LoadedDiagram d = load_diagram(example_diagram("mass_spring_damper"));
   SolverSettings s = d.solver;
   const std::string which = GetParam();
   if (which == "adams") s.method = Method::kAdams;
@@ -65,10 +63,10 @@ INSTANTIATE_TEST_SUITE_P(Solvers, MassSpringDamper,
                          ::testing::Values("bdf", "krylov", "klu", "adams"));
 
 TEST(MassSpringDamperVariant, SineForceChangesTheResultWithoutEditingTheFile) {
-  LoadedDiagram step = load_diagram(example("mass_spring_damper"));
+  LoadedDiagram step = load_diagram(example_diagram("mass_spring_damper"));
   LoadOptions o;
   o.variants["force"] = "sine";
-  LoadedDiagram sine = load_diagram(example("mass_spring_damper"), o);
+  LoadedDiagram sine = load_diagram(example_diagram("mass_spring_damper"), o);
   ASSERT_EQ(sine.variants.size(), 1u);
   EXPECT_EQ(sine.variants[0].choice, "sine");
   EXPECT_EQ(step.variants[0].choice, "step");
@@ -83,7 +81,7 @@ TEST(MassSpringDamperVariant, SineForceChangesTheResultWithoutEditingTheFile) {
   const double w = 1.5;
   const double amplitude = 1.0 / std::hypot(4.0 - w * w, 0.4 * w);
   LoadOptions longer = o;
-  LoadedDiagram sine_long = load_diagram(example("mass_spring_damper"), longer);
+  LoadedDiagram sine_long = load_diagram(example_diagram("mass_spring_damper"), longer);
   SolverSettings s = sine_long.solver;
   s.final_time = 120.0;
   const Outcome c = run(sine_long, s);
@@ -95,7 +93,7 @@ TEST(MassSpringDamperVariant, SineForceChangesTheResultWithoutEditingTheFile) {
 }
 
 TEST(SampledDataLoop, MatchesItsClosedFormDiscreteSolution) {
-  LoadedDiagram d = load_diagram(example("sampled_data_loop"));
+  LoadedDiagram d = load_diagram(example_diagram("sampled_data_loop"));
   const Outcome r = run(d, d.solver);
   ASSERT_EQ(r.result.status, RunResult::Status::kCompleted) << r.result.message;
   // Plant x' = a x + b u with u held on [kT, (k+1)T): x[k+1] = Phi x[k] + Gamma u[k],
@@ -137,7 +135,7 @@ TEST(SampledDataLoop, MatchesItsClosedFormDiscreteSolution) {
 }
 
 TEST(VanDerPolStiff, RelaxationPeriodMatchesTheAsymptoticFormulaAndBdfBeatsAdams) {
-  LoadedDiagram d = load_diagram(example("van_der_pol_stiff"));
+  LoadedDiagram d = load_diagram(example_diagram("van_der_pol_stiff"));
   const Outcome r = run(d, d.solver);
   ASSERT_EQ(r.result.status, RunResult::Status::kCompleted) << r.result.message;
   // Downward zero crossings of x, linearly interpolated on the 0.5 s grid.
@@ -169,4 +167,4 @@ TEST(VanDerPolStiff, RelaxationPeriodMatchesTheAsymptoticFormulaAndBdfBeatsAdams
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::examples_test

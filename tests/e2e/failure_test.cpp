@@ -10,7 +10,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::failure_test {
 namespace {
 
 // x' = x^2, x(0) = 1: x(t) = 1 / (1 - t) escapes to infinity at t = 1.
@@ -113,4 +113,4 @@ TEST(SolverFailure, OverflowNamesTheFirstBlockWhoseOutputIsNotFinite) {
 }
 
 }  // namespace
-}  // namespace flotilla::test
+}  // namespace flotilla::test::failure_test

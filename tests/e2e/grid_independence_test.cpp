@@ -11,7 +11,7 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::grid_independence_test {
 namespace {
 
 struct GridCase {
@@ -80,4 +80,4 @@ INSTANTIATE_TEST_SUITE_P(
     });
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::grid_independence_test

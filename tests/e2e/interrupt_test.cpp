@@ -12,7 +12,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::interrupt_test {
 namespace {
 
 TEST(Interrupt, SigintKeepsTheLogAndRecordsTheStatus) {
@@ -42,4 +42,4 @@ TEST(Interrupt, SigintKeepsTheLogAndRecordsTheStatus) {
 }
 
 }  // namespace
-}  // namespace flotilla::test
+}  // namespace flotilla::test::interrupt_test

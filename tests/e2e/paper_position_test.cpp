@@ -8,7 +8,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::paper_position_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -69,4 +69,4 @@ TEST(PaperSection4, CompareRejectsAnUnknownVariantOrChoice) {
 }
 
 }  // namespace
-}  // namespace flotilla::test
+}  // namespace flotilla::test::paper_position_test

@@ -7,7 +7,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::paper_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -70,4 +70,4 @@ TEST(PaperSection3, PndscAgainstNdscOverTheFullRun) {
 }
 
 }  // namespace
-}  // namespace flotilla::test
+}  // namespace flotilla::test::paper_test

@@ -12,7 +12,7 @@
 #include "framework/studies/trim.hpp"
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::pendulum_torque_example_test {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -50,4 +50,4 @@ TEST(PendulumTorqueExample, SettlesAtTheTrimmedEquilibrium) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::pendulum_torque_example_test

@@ -12,7 +12,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::saturated_pi_example_test {
 namespace {
 
 // The root of f in [a, b] (f(a), f(b) of opposite signs) by bisection, to rounding.
@@ -70,4 +70,4 @@ TEST(SaturatedPiExample, AntiWindupHoldsTheIntegralAndDesaturatesAtLnFive) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::saturated_pi_example_test

@@ -11,7 +11,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::stick_slip_example_test {
 namespace {
 
 constexpr double kFc = 1.0, kF0 = 0.5, kA = 1.2;
@@ -75,4 +75,4 @@ TEST(StickSlipExample, WithoutDetectionTheStickIsLate) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::stick_slip_example_test

@@ -10,7 +10,7 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::stiff_chemistry_test {
 namespace {
 
 struct ChemistryRun {
@@ -153,4 +153,4 @@ INSTANTIATE_TEST_SUITE_P(LinearSolvers, OregonatorLoose,
                          [](const auto& info) { return to_string(info.param); });
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::stiff_chemistry_test

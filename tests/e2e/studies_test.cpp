@@ -11,9 +11,10 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::studies_test {
 namespace {
 
+using test::have_mpirun;
 using test::run_flotilla;
 
 // cases.csv as text columns (status, variant choices and messages are not numbers); the
@@ -88,10 +89,6 @@ INSTANTIATE_TEST_SUITE_P(Paper, Study,
                                            StudyCase{"learning_rate", 16}),
                          [](const auto& info) { return std::string(info.param.name); });
 
-bool have_mpirun() {
-  return std::system("command -v mpirun > /dev/null 2>&1") == 0;
-}
-
 TEST(SeedStudy, MpirunWithTwoRanksGivesTheSerialCasesCsv) {
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed (scripts/setup.sh installs Open MPI)";
   const std::string serial = test::temp_dir("seeds_serial");
@@ -134,4 +131,4 @@ TEST(PredictorGainStudy, LargerGainLowersTheWeightRateNorm) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::studies_test

@@ -23,7 +23,7 @@
 
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::survive_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -358,4 +358,4 @@ TEST(OutputLock, AChoiceFolderOfARunningComparisonIsRefused) {
 }
 
 }  // namespace
-}  // namespace flotilla::test
+}  // namespace flotilla::test::survive_test

@@ -16,7 +16,7 @@
 #include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::test {
+namespace flotilla::test::sweep_cli_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -62,10 +62,6 @@ std::vector<std::vector<std::string>> rows_of(const std::string& text) {
     }
   }
   return rows;
-}
-
-bool have_mpirun() {
-  return std::system("command -v mpirun > /dev/null 2>&1") == 0;
 }
 
 // `mpirun -n 2 flotilla ARGS` (Open MPI refuses root unless told; CI runs as root). Open MPI
@@ -297,4 +293,4 @@ TEST(SweepCli, BadSweepFileExitsWith2NamingTheFileAndPath) {
 }
 
 }  // namespace
-}  // namespace flotilla::test
+}  // namespace flotilla::test::sweep_cli_test

@@ -9,7 +9,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::tank_inflow_example_test {
 namespace {
 
 constexpr double kTau = 5.0;
@@ -51,4 +51,4 @@ TEST(TankInflowExample, VolumeMatchesTheClosedForm) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::tank_inflow_example_test

@@ -12,7 +12,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::tank_lookup_example_test {
 namespace {
 
 constexpr double kA = 2.0, kQHigh = 1.2, kQLow = 0.3, kSwitch = 15.0;
@@ -85,4 +85,4 @@ TEST(TankLookupExample, LevelAgainstThePiecewiseExactSolution) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::tank_lookup_example_test

@@ -6,7 +6,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::tank_stop_example_test {
 namespace {
 
 TEST(TankStopExample, StopsAtTheThresholdCrossingOfTheClosedForm) {
@@ -38,4 +38,4 @@ TEST(TankStopExample, WithoutDetectionTheStopIsLate) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::tank_stop_example_test

@@ -10,7 +10,7 @@
 
 #include "tests/support/example_run.hpp"
 
-namespace flotilla {
+namespace flotilla::thermostat_example_test {
 namespace {
 
 constexpr double kTau = 10.0, kOn = 30.0, kAmbient = 10.0, kHigh = 20.5, kLow = 19.5;
@@ -73,4 +73,4 @@ TEST(ThermostatExample, WithoutDetectionTheSwitchesAreLateAndOvershoot) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::thermostat_example_test

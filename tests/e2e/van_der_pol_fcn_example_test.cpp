@@ -15,7 +15,7 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::van_der_pol_fcn_example_test {
 namespace {
 
 struct Outcome {
@@ -99,4 +99,4 @@ TEST(FcnParameters, AnFcnReadsTheParametersOfItsOwnFile) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::van_der_pol_fcn_example_test

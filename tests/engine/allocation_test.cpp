@@ -48,7 +48,7 @@ int posix_memalign(void** out, std::size_t alignment, std::size_t size) {
 }
 #endif
 
-namespace flotilla {
+namespace flotilla::allocation_test {
 namespace {
 
 // Discards rows without allocating.
@@ -110,4 +110,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, NoAllocation, ::testing::ValuesIn(diagrams_to
                          });
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::allocation_test
+
+// This file's alone: a unity build compiles the next test file in the same unit.
+#undef FLOTILLA_COUNT_ALLOCATIONS

@@ -8,7 +8,7 @@
 #include "framework/engine/diagram_builder.hpp"
 #include "framework/engine/simulator.hpp"
 
-namespace flotilla {
+namespace flotilla::discrete_hits_test {
 namespace {
 
 // A test block: at each hit it records ctx.time(); its state counts the hits.
@@ -116,4 +116,4 @@ TEST(DiscreteHits, BlockWithSampleTimeAndContinuousStateIsRefusedAtBuild) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::discrete_hits_test

@@ -7,7 +7,7 @@
 #include "framework/engine/error.hpp"
 #include "framework/io/expression.hpp"
 
-namespace flotilla {
+namespace flotilla::expression_test {
 namespace {
 
 Json eval(const std::string& text) {
@@ -68,4 +68,4 @@ TEST(Expression, ErrorsSayWhatAndWhere) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::expression_test

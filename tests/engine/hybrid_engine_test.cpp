@@ -16,7 +16,7 @@
 #include "framework/engine/simulator.hpp"
 #include "tests/support/test_ball.hpp"
 
-namespace flotilla {
+namespace flotilla::hybrid_engine_test {
 namespace {
 
 using testing::ball_system;
@@ -254,4 +254,4 @@ TEST(MajorSteps, ABlockStopsTheRunAtATimeEvent) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::hybrid_engine_test

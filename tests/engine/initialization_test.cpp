@@ -10,7 +10,7 @@
 #include "framework/engine/error.hpp"
 #include "framework/engine/simulator.hpp"
 
-namespace flotilla {
+namespace flotilla::initialization_test {
 namespace {
 
 // x' = -x, x(0) = 2; alpha = 3 x; T nu' = alpha - nu with nu(0) = alpha(0) = 6.
@@ -68,4 +68,4 @@ TEST(Initialization, AFilterStartingAtItsOwnOutputIsAnInitialisationLoop) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::initialization_test

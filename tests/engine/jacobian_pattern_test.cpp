@@ -19,7 +19,7 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::jacobian_pattern_test {
 namespace {
 
 using Entries = std::set<std::pair<int, int>>;  // (row, column)
@@ -273,4 +273,4 @@ TEST(LinearSolverChoice, AutomaticIsDenseForSmallSystemsKluForLargeOnesKrylovFor
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::jacobian_pattern_test

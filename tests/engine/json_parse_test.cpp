@@ -10,7 +10,7 @@
 
 #include "framework/io/json_file.hpp"
 
-namespace flotilla {
+namespace flotilla::json_parse_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -83,4 +83,4 @@ TEST(JsonParse, ErrorsAreTheParsersAndDuplicateKeysAreRefused) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::json_parse_test

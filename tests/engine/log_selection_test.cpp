@@ -13,7 +13,7 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::log_selection_test {
 namespace {
 
 struct Logged {
@@ -68,4 +68,4 @@ INSTANTIATE_TEST_SUITE_P(Examples, LogSelection,
                                            "pendulum_torque", "van_der_pol_fcn"));
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::log_selection_test

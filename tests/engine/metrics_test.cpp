@@ -6,7 +6,7 @@
 #include "framework/engine/error.hpp"
 #include "framework/studies/metrics.hpp"
 
-namespace flotilla {
+namespace flotilla::metrics_test {
 namespace {
 
 CsvTable table() {
@@ -84,4 +84,4 @@ TEST(Metrics, BadSpecificationsNameThePath) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::metrics_test

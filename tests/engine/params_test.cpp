@@ -5,7 +5,7 @@
 #include "framework/engine/params.hpp"
 #include "tests/blocks/block_test_util.hpp"
 
-namespace flotilla {
+namespace flotilla::params_test {
 namespace {
 
 const char* kWhere = "d.json: /blocks/2/params";
@@ -47,4 +47,4 @@ TEST(ParamsWidths, ListsOfSizes) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::params_test

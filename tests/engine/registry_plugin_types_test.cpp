@@ -13,7 +13,7 @@
 #include "framework/engine/search_path.hpp"
 #include "tests/plugins/first_order_lag.hpp"
 
-namespace flotilla {
+namespace flotilla::registry_plugin_types_test {
 namespace {
 
 using test_plugin::first_order_lag_type;
@@ -116,4 +116,4 @@ TEST(SearchPathFolders, LooksNextToTheFileFirstThenInTheVariablesFoldersInOrder)
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::registry_plugin_types_test

@@ -14,7 +14,7 @@
 #include "framework/engine/diagram_builder.hpp"
 #include "framework/engine/simulator.hpp"
 
-namespace flotilla {
+namespace flotilla::rhs_finite_test {
 namespace {
 
 // Seven integrators, x_k' = c_k, with c_k = value at `index` and 1 elsewhere: the value
@@ -66,4 +66,4 @@ TEST(RhsFiniteCheck, EveryFiniteValuePasses) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::rhs_finite_test

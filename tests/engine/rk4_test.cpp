@@ -8,7 +8,7 @@
 #include "framework/engine/diagram_builder.hpp"
 #include "framework/engine/simulator.hpp"
 
-namespace flotilla {
+namespace flotilla::rk4_test {
 namespace {
 
 // x_ddot = -x, x(0) = 1, x_dot(0) = 0: x(t) = cos t.
@@ -46,4 +46,4 @@ TEST(Rk4, GlobalErrorShrinks16FoldWhenTheStepHalves) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::rk4_test

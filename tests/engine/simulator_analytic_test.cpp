@@ -8,7 +8,7 @@
 #include "framework/engine/diagram_builder.hpp"
 #include "framework/engine/simulator.hpp"
 
-namespace flotilla {
+namespace flotilla::simulator_analytic_test {
 namespace {
 
 using blocks::Gain;
@@ -91,4 +91,4 @@ INSTANTIATE_TEST_SUITE_P(Cvode, AnalyticTest, ::testing::Values(Method::kBdf, Me
                          [](const auto& info) { return to_string(info.param); });
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::simulator_analytic_test

@@ -14,17 +14,15 @@
 #include "framework/io/json_loader.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::simulator_rebind_test {
 namespace {
 
-std::string example(const std::string& name) {
-  return test::source_dir() + "/diagrams/examples/" + name + ".json";
-}
+using test::example_diagram;
 
 LoadedDiagram load_with(const std::string& name, const std::string& parameter, double value) {
   LoadOptions options;
   options.parameters[parameter] = Json(value);
-  return load_diagram(example(name), options);
+  return load_diagram(example_diagram(name), options);
 }
 
 struct Logged {
@@ -145,4 +143,4 @@ TEST(SimulatorRebind, TakesTheNewBlocksStateOptions) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::simulator_rebind_test

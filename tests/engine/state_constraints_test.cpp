@@ -11,7 +11,7 @@
 #include "framework/engine/diagram_builder.hpp"
 #include "framework/engine/simulator.hpp"
 
-namespace flotilla {
+namespace flotilla::state_constraints_test {
 namespace {
 
 using blocks::Gain;
@@ -85,4 +85,4 @@ TEST(StateConstraints, PerBlockAtolTightensThatBlocksStates) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::state_constraints_test

@@ -11,7 +11,7 @@
 #include "framework/studies/run_directory.hpp"
 #include "tests/support/test_ball.hpp"
 
-namespace flotilla {
+namespace flotilla::zero_crossing_test {
 namespace {
 
 using testing::Ball;
@@ -205,4 +205,4 @@ TEST(ZeroCrossings, EventsCsvIsWrittenAndByteIdenticalOnARerun) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::zero_crossing_test

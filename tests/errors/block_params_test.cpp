@@ -4,7 +4,7 @@
 
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::block_params_test {
 namespace {
 
 TEST(ErrorsBlocks, ASizeThatWouldExhaustMemoryIsRefusedBeforeAllocating) {
@@ -132,4 +132,4 @@ TEST(ErrorsBlocks, ParametersDefinedInTermsOfEachOther) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::block_params_test

@@ -7,7 +7,7 @@
 #include "framework/io/json_file.hpp"
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::bounds_test {
 namespace {
 
 constexpr long kMaxPeakKilobytes = 500 * 1024 * kSanitizerFactor;  // 500 MB
@@ -226,4 +226,4 @@ TEST(ErrorsBounds, SweepWithAHugeFinalTimeIsRefused) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::bounds_test

@@ -2,7 +2,7 @@
 // code 2 (never a crash or a signal) and says what was wrong on stderr.
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::cli_test {
 namespace {
 
 class CliExitCodes : public ::testing::Test {
@@ -214,4 +214,4 @@ TEST_F(CliNoCrash, DeeplyNestedJsonAnywhere) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::cli_test

@@ -9,7 +9,7 @@
 #include "framework/engine/user_files.hpp"
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::files_and_names_test {
 namespace {
 
 constexpr int kTimeout = 20;  // seconds; a blocked read ends the run, not the test suite
@@ -232,4 +232,4 @@ TEST_F(FilesAndNames, Rk4StepGivingTooManyStepsInTheFile) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::files_and_names_test

@@ -6,7 +6,7 @@
 
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::fixture_sweep_test {
 namespace {
 
 // Fixtures whose message is known to fall short, each with its BUG test (skipped).
@@ -89,4 +89,4 @@ TEST(CliFixtures, GraphExitsWithCode2OnABadFixture) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::fixture_sweep_test

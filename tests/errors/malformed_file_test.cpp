@@ -2,7 +2,7 @@
 // names the file, the JSON path (or line and column) and what was expected.
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::malformed_file_test {
 namespace {
 
 TEST(ErrorsFile, NotJsonGivesLineAndColumn) {
@@ -111,4 +111,4 @@ TEST(ErrorsFile, MissingFileIsNamed) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::malformed_file_test

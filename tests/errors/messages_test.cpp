@@ -7,7 +7,7 @@
 #include "framework/engine/message_text.hpp"
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::messages_test {
 namespace {
 
 constexpr long kMaxPeakKilobytes = 1024 * 1024 * kSanitizerFactor;  // 1 GB
@@ -345,4 +345,4 @@ TEST_F(OutputPaths, SweepNamesItsDiagramOnce) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::messages_test

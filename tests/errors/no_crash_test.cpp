@@ -11,7 +11,7 @@
 #include "framework/engine/message_text.hpp"
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::no_crash_test {
 namespace {
 
 struct Mutant {
@@ -197,4 +197,4 @@ TEST(ErrorsNoCrash, MutatedExamplesLoadOrThrowAFlotillaError) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::no_crash_test

@@ -3,7 +3,7 @@
 // fuzzer found "true\0..." loading as true and then crashing the duplicate-key scan.
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::nul_bytes_test {
 namespace {
 
 TEST(ErrorsNulBytes, AfterACompleteValue) {
@@ -27,4 +27,4 @@ TEST(ErrorsNulBytes, InAnIncludedFile) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::nul_bytes_test

@@ -1,7 +1,7 @@
 // Bad solver settings and sample times, and log entries that name no signal.
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::solver_and_log_test {
 namespace {
 
 TEST(ErrorsSolver, NegativeRtol) {
@@ -92,4 +92,4 @@ TEST(ErrorsLog, IndexOutOfRange) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::solver_and_log_test

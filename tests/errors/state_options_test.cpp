@@ -2,7 +2,7 @@
 // apply to are refused, naming the file, the JSON path and the block.
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::state_options_test {
 namespace {
 
 struct StateOptionsCase {
@@ -56,4 +56,4 @@ TEST(StateOptionsErrors, NonnegativeWithRk4IsRefusedNamingTheBlock) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::state_options_test

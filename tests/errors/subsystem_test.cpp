@@ -2,7 +2,7 @@
 // parameters, ports the subsystem does not export, bad values bound by an instance.
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::subsystem_test {
 namespace {
 
 TEST(ErrorsSubsystems, MissingFileNamesTheInstanceAndTheFile) {
@@ -74,4 +74,4 @@ TEST(ErrorsSubsystems, UnknownVariantChoiceBoundByAnInstanceNamesTheBinding) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::subsystem_test

@@ -2,7 +2,7 @@
 // values given through LoadOptions (what --variant and --param set).
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::variants_and_options_test {
 namespace {
 
 TEST(ErrorsVariants, UnknownChoiceAsTheFilesDefault) {
@@ -75,4 +75,4 @@ TEST(ErrorsOptions, CommandLineNumberTooLargeForADouble) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::variants_and_options_test

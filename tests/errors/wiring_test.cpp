@@ -2,7 +2,7 @@
 // or driven twice, duplicate names, algebraic loops (and loops that are not).
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::wiring_test {
 namespace {
 
 TEST(ErrorsWiring, UnknownBlockListsTheBlocks) {
@@ -94,4 +94,4 @@ TEST(ErrorsWiring, LoopBrokenInsideASubsystemIsAccepted) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::wiring_test

@@ -8,7 +8,7 @@
 #include "framework/io/run_output.hpp"
 #include "tests/errors/error_test_support.hpp"
 
-namespace flotilla::error_tests {
+namespace flotilla::error_tests::write_errors_test {
 namespace {
 
 const std::string kMsd = "diagrams/examples/mass_spring_damper.json";
@@ -136,4 +136,4 @@ TEST(WriteErrors, TheWritersThrowNamingTheFileAndTheReason) {
 }
 
 }  // namespace
-}  // namespace flotilla::error_tests
+}  // namespace flotilla::error_tests::write_errors_test

@@ -13,9 +13,10 @@
 #include "framework/engine/simulator.hpp"
 #include "framework/io/json_loader.hpp"
 #include "generators/formation.hpp"
+#include "tests/support/diagram_json.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::generators {
+namespace flotilla::generators::formation_generator_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -39,11 +40,7 @@ FormationSpec spec_of(int vessels, Topology topology = Topology::kTree,
   return spec;
 }
 
-const Json& block_named(const Json& diagram, const std::string& name) {
-  for (const Json& b : diagram["blocks"])
-    if (b["name"] == name) return b;
-  throw std::out_of_range("no block " + name);
-}
+using test::block_named;  // tests/support/diagram_json.hpp
 
 // The source connected to `input` ("vessel1.neighbor_eta"), or "" if none.
 std::string driver_of(const Json& diagram, const std::string& input) {
@@ -497,4 +494,4 @@ TEST(FormationGeneratorCli, BadArgumentsExitWithCodeTwoAndSayWhy) {
 }
 
 }  // namespace
-}  // namespace flotilla::generators
+}  // namespace flotilla::generators::formation_generator_test

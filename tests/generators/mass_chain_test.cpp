@@ -12,9 +12,10 @@
 #include "framework/engine/simulator.hpp"
 #include "framework/io/json_loader.hpp"
 #include "generators/mass_chain.hpp"
+#include "tests/support/diagram_json.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::generators {
+namespace flotilla::generators::mass_chain_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -70,11 +71,7 @@ class ChainSolution {
   Eigen::MatrixXcd vectors_;
 };
 
-const Json& block_named(const Json& diagram, const std::string& name) {
-  for (const Json& b : diagram["blocks"])
-    if (b["name"] == name) return b;
-  throw std::out_of_range("no block " + name);
-}
+using test::block_named;  // tests/support/diagram_json.hpp
 
 std::string driver_of(const Json& diagram, const std::string& input) {
   for (const Json& c : diagram["connections"])
@@ -253,4 +250,4 @@ TEST(MassChainCli, BadArgumentsExitWithCodeTwoAndSayWhy) {
 }
 
 }  // namespace
-}  // namespace flotilla::generators
+}  // namespace flotilla::generators::mass_chain_test

@@ -11,9 +11,10 @@
 #include "models/cybership2.hpp"
 #include "models/gauss_markov.hpp"
 #include "tests/blocks/block_test_util.hpp"
+#include "tests/support/cybership2_paper.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::cybership2_test {
 namespace {
 
 using models::VesselModel;
@@ -27,35 +28,13 @@ nlohmann::ordered_json model_json(const std::string& name) {
   return nlohmann::ordered_json::parse(in);
 }
 
-// A test point with psi not 0 and every velocity component nonzero, of mixed signs.
-const Eigen::Vector3d kNu(0.4, -0.25, 0.3);
-constexpr double kPsi = 0.7;
-const Eigen::Vector3d kTauW(0.8, -0.6, 0.15);
-
-// C(nu) and D(nu) of the paper, written out from docs/scenario.md, section 1.
-Eigen::Matrix3d paper_coriolis(const Eigen::Vector3d& nu) {
-  const double u = nu[0], v = nu[1], r = nu[2];
-  const double c13 = -33.8 * v - 1.0948 * r;
-  const double c23 = 25.8 * u;
-  Eigen::Matrix3d C;
-  C << 0, 0, c13, 0, 0, c23, -c13, -c23, 0;
-  return C;
-}
-
-Eigen::Matrix3d paper_damping(const Eigen::Vector3d& nu) {
-  const double u = nu[0], v = std::abs(nu[1]), r = std::abs(nu[2]);
-  Eigen::Matrix3d D;
-  D << 0.72 + 1.33 * std::abs(u) + 5.87 * u * u, 0, 0,                //
-      0, 0.8896 + 36.5 * v + 0.805 * r, 7.25 + 0.845 * v + 3.45 * r,  //
-      0, 0.0313 + 3.96 * v + 0.130 * r, 1.90 - 0.080 * v + 0.75 * r;
-  return D;
-}
-
-Eigen::Matrix3d rotation_by_hand(double psi) {
-  Eigen::Matrix3d R;
-  R << std::cos(psi), -std::sin(psi), 0, std::sin(psi), std::cos(psi), 0, 0, 0, 1;
-  return R;
-}
+// The paper's test point, C(nu), D(nu) and R(psi) (tests/support/cybership2_paper.hpp).
+using test::kNu;
+using test::kPsi;
+using test::kTauW;
+using test::paper_coriolis;
+using test::paper_damping;
+using test::rotation_by_hand;
 
 double relative_error(const Eigen::MatrixXd& actual, const Eigen::MatrixXd& expected) {
   return (actual - expected).norm() / expected.norm();
@@ -226,4 +205,4 @@ TEST(GaussMarkovSpec, SigmaWGivesTheStationaryDeviation) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::cybership2_test

@@ -13,7 +13,7 @@
 #include "tests/errors/error_test_support.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla::plugin_tests {
+namespace flotilla::plugin_tests::plugin_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -307,4 +307,4 @@ TEST_F(SearchPath, TheDiagramACommandNamesIsFoundInFlotillaPath) {
 }
 
 }  // namespace
-}  // namespace flotilla::plugin_tests
+}  // namespace flotilla::plugin_tests::plugin_test

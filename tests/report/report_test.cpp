@@ -10,9 +10,10 @@
 
 #include "framework/engine/error.hpp"
 #include "framework/studies/report.hpp"
+#include "tests/support/diagram_json.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::report_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -35,11 +36,7 @@ std::size_t count(const std::string& text, const std::string& what) {
   return n;
 }
 
-const Json& block_named(const Json& diagram, const std::string& name) {
-  for (const auto& b : diagram["blocks"])
-    if (b["name"] == name) return b;
-  throw std::runtime_error("no block " + name);
-}
+using test::block_named;  // tests/support/diagram_json.hpp
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream(path, std::ios::binary) << text;
@@ -274,4 +271,4 @@ TEST(Graph, ABlocksLabelIsItsNameOverItsType) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::report_test

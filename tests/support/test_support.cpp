@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,6 +20,14 @@ std::string source_dir() {
 }
 std::string flotilla_binary() {
   return FLOTILLA_BINARY;
+}
+
+std::string example_diagram(const std::string& name) {
+  return source_dir() + "/diagrams/examples/" + name + ".json";
+}
+
+bool have_mpirun() {
+  return std::system("command -v mpirun > /dev/null 2>&1") == 0;
 }
 
 std::string read_file(const std::string& path) {

@@ -24,6 +24,12 @@ CommandResult run_flotilla(const std::string& arguments);
 // FLOTILLA_PATH and FLOTILLA_PLUGIN_PATH are unset unless it sets them.
 CommandResult run_flotilla(const std::string& arguments, const std::string& environment);
 
+// The path of diagrams/examples/<name>.json.
+std::string example_diagram(const std::string& name);
+
+// Whether mpirun is on PATH (the MPI sweep tests skip without it).
+bool have_mpirun();
+
 std::string read_file(const std::string& path);
 
 // A CSV file with a header row, as columns of numbers.

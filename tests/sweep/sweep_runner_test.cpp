@@ -21,14 +21,12 @@
 #include "tests/support/closed_forms.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::sweep_runner_test {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string example(const std::string& name) {
-  return test::source_dir() + "/diagrams/examples/" + name + ".json";
-}
+using test::example_diagram;
 
 using test::step_response;  // tests/support/closed_forms.hpp
 
@@ -128,7 +126,7 @@ const char* kVector = R"({
 
 TEST(SweepRunner, StepForceMatchesTheClosedFormForEveryDamping) {
   const Sweep s = run_sweep("closed_form", R"({
-    "diagram": ")" + example("mass_spring_damper") +
+    "diagram": ")" + example_diagram("mass_spring_damper") +
                                                R"(",
     "variants": {"force": ["step", "sine"]},
     "parameters": {"c": [0.2, 0.4, 0.8]},
@@ -172,7 +170,7 @@ TEST(SweepRunner, StepForceMatchesTheClosedFormForEveryDamping) {
 // choice and damping, its statistics those of its cases.
 TEST(SweepRunner, SummaryStatisticsAreThoseOfTheGroupsCases) {
   const Sweep s = run_sweep("summary", R"({
-    "diagram": ")" + example("mass_spring_damper") +
+    "diagram": ")" + example_diagram("mass_spring_damper") +
                                            R"(",
     "description": "amplitude as the seed",
     "variants": {"force": ["step", "sine"]},
@@ -279,7 +277,7 @@ TEST(SweepRunner, WidthChangeFailsThatCaseOnlyAndNamesTheBlock) {
 // whose values all share another sample time runs; a case with a different one is refused.
 TEST(SweepRunner, SampleTimeChangeFailsThatCaseOnlyAndNamesTheBlock) {
   const Sweep s = run_sweep("sample_time", R"({
-    "diagram": ")" + example("sampled_data_loop") +
+    "diagram": ")" + example_diagram("sampled_data_loop") +
                                                R"(",
     "parameters": {"T": [0.2, 0.2, 0.1, 0.2], "Kp": [1.5]},
     "solver": {"t_final": 1}
@@ -299,7 +297,7 @@ TEST(SweepRunner, SampleTimeChangeFailsThatCaseOnlyAndNamesTheBlock) {
 // case does not load).
 TEST(SweepRunner, ResultsDoNotDependOnWhichCasesARunnerRuns) {
   for (const std::string values : {"[0.2, 0.1, 0.2, 0.1, 0.2]", "[-1, 0.2, 0.1, 0.2, 0.1]"}) {
-    const Sweep s = run_sweep("ranks", R"({"diagram": ")" + example("sampled_data_loop") +
+    const Sweep s = run_sweep("ranks", R"({"diagram": ")" + example_diagram("sampled_data_loop") +
                                            R"(", "parameters": {"T": )" + values +
                                            R"(}, "solver": {"t_final": 1}})");
     ASSERT_EQ(s.results.size(), 5u);
@@ -334,7 +332,8 @@ TEST(SweepRunner, ResultsDoNotDependOnWhichCasesARunnerRuns) {
 TEST(SweepRunner, CasesReadTheDiagramFilesOnce) {
   const std::string dir = test::temp_dir("sweep_runner_files_once");
   const std::string diagram = dir + "/msd.json";
-  fs::copy_file(example("mass_spring_damper"), diagram, fs::copy_options::overwrite_existing);
+  fs::copy_file(example_diagram("mass_spring_damper"), diagram,
+                fs::copy_options::overwrite_existing);
   const std::string plant = dir + "/subsystems/mass_spring_damper_plant.json";
   fs::create_directories(dir + "/subsystems");
   fs::copy_file(test::source_dir() + "/diagrams/examples/subsystems/mass_spring_damper_plant.json",
@@ -455,7 +454,7 @@ TEST(SweepRunner, SweepErrorsNameTheSweepFile) {
     ADD_FAILURE() << "no error for " << name;
     return "";
   };
-  const std::string msd = example("mass_spring_damper");
+  const std::string msd = example_diagram("mass_spring_damper");
   const std::string metric =
       error_of("metric", R"({"diagram": ")" + msd + R"(", "metrics": ["x_final", "x_nope"]})");
   EXPECT_NE(metric.find(": /metrics: 'x_nope' is not a metric of " + msd +
@@ -536,7 +535,7 @@ TEST(SweepReport, CaseResultsRoundTripThroughJson) {
 
 TEST(SweepReport, WritesFourFilesAndNoPartialOnes) {
   const Sweep s = run_sweep("outputs", R"({
-    "diagram": ")" + example("mass_spring_damper") +
+    "diagram": ")" + example_diagram("mass_spring_damper") +
                                            R"(",
     "parameters": {"c": [0.4, 0.8]},
     "solver": {"t_final": 2},
@@ -570,4 +569,4 @@ TEST(SweepReport, WritesFourFilesAndNoPartialOnes) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::sweep_runner_test

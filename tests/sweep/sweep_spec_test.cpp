@@ -15,7 +15,7 @@
 #include "framework/studies/sweep_spec.hpp"
 #include "tests/support/test_support.hpp"
 
-namespace flotilla {
+namespace flotilla::sweep_spec_test {
 namespace {
 
 namespace fs = std::filesystem;
@@ -403,4 +403,4 @@ TEST(SweepSpec, ExpandingChecksASeedCountSetAfterLoading) {
 }
 
 }  // namespace
-}  // namespace flotilla
+}  // namespace flotilla::sweep_spec_test
