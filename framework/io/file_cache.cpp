@@ -16,15 +16,10 @@ const std::string& FileCache::subsystem_path(const std::string& including_file,
   return it->second;
 }
 
-const Json& FileCache::subsystem_root(const std::string& file, const SourceLocation& at) {
-  auto it = roots_.find(file);
-  if (it == roots_.end()) it = roots_.emplace(file, read_diagram_file(file, &at)).first;
-  return it->second;
-}
-
-const Json& FileCache::diagram_root(const std::string& file) {
-  auto it = diagrams_.find(file);
-  if (it == diagrams_.end()) it = diagrams_.emplace(file, read_diagram_file(file)).first;
+const Json& FileCache::document(const std::string& file, const SourceLocation* included_at) {
+  auto it = documents_.find(file);
+  if (it == documents_.end())
+    it = documents_.emplace(file, read_diagram_file(file, included_at)).first;
   return it->second;
 }
 

@@ -18,18 +18,16 @@ class FileCache {
   // (find_diagram_file); `at` locates the instance for an error.
   const std::string& subsystem_path(const std::string& including_file, const std::string& name,
                                     const SourceLocation& at);
-  // The subsystem file's document, read and checked as a diagram (read_diagram_file).
-  const Json& subsystem_root(const std::string& file, const SourceLocation& at);
-  // The top-level diagram file's document (read_diagram_file).
-  const Json& diagram_root(const std::string& file);
+  // A diagram file's document, read and checked (read_diagram_file): the top-level file,
+  // or a subsystem file included at `included_at` (where its read errors are located).
+  const Json& document(const std::string& file, const SourceLocation* included_at = nullptr);
   // std::filesystem::weakly_canonical(file).
   const std::string& canonical_path(const std::string& file);
 
  private:
   // Node-based maps: the references handed out stay valid as they grow.
   std::unordered_map<std::string, std::string> paths_;  // by "including file\nname"
-  std::unordered_map<std::string, Json> roots_;         // subsystem files
-  std::unordered_map<std::string, Json> diagrams_;      // top-level files
+  std::unordered_map<std::string, Json> documents_;
   std::unordered_map<std::string, std::string> canonical_;
 };
 

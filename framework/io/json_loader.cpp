@@ -48,7 +48,7 @@ class Loader {
     LoadedDiagram out;
     out.file = path;
     if (given != nullptr) check_diagram_keys(*given, path);
-    const Json& root = given != nullptr ? *given : files_.diagram_root(path);
+    const Json& root = given != nullptr ? *given : files_.document(path);
     const std::vector<std::string> declared = declared_parameter_names(root);
     for (const auto& [name, value] : options_.parameters)
       if (std::find(declared.begin(), declared.end(), name) == declared.end())
@@ -209,7 +209,7 @@ class Loader {
     local.kind = Kind::kSubsystem;
     local.file = files_.subsystem_path(here.file, string_at(spec, "subsystem", at), at);
     const auto variants = variant_bindings(spec, at);
-    const Json& sub_root = files_.subsystem_root(local.file, at);
+    const Json& sub_root = files_.document(local.file, &at);
     check_bindings(sub_root, local.file, params, variants, at);
     auto bound = params.get<std::map<std::string, Json>>();
     Exports exports;
