@@ -161,12 +161,35 @@ if(FLOTILLA_GENERATOR_SOURCES)
   flotilla_unity_build(flotilla_generators)
 endif()
 
+# The programs' allocator (apps/allocator/program_allocator.hpp): mimalloc, from Debian's
+# libmimalloc-dev, replaces the C library's malloc in the command line and the benchmark. Left
+# out under a sanitizer, which brings an allocator of its own.
+option(FLOTILLA_WITH_MIMALLOC "Link the command line and the benchmark with mimalloc" ON)
+if(FLOTILLA_WITH_MIMALLOC AND (FLOTILLA_BUILD_FUZZER OR CMAKE_CXX_FLAGS MATCHES
+                                "-fsanitize=[a-z,]*(address|thread|memory)"))
+  message(STATUS "mimalloc left out: the sanitizer replaces malloc itself")
+  set(FLOTILLA_WITH_MIMALLOC OFF)
+endif()
+add_library(flotilla_program_allocator STATIC apps/allocator/program_allocator.cpp)
+target_include_directories(flotilla_program_allocator PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(flotilla_program_allocator PRIVATE flotilla_warnings)
+if(FLOTILLA_WITH_MIMALLOC)
+  find_package(mimalloc 2.0 CONFIG)
+  if(NOT mimalloc_FOUND)
+    message(FATAL_ERROR "mimalloc not found: install Debian's libmimalloc-dev (bash "
+                        "scripts/setup.sh does), or configure with -DFLOTILLA_WITH_MIMALLOC=OFF")
+  endif()
+  target_link_libraries(flotilla_program_allocator PUBLIC mimalloc)
+  target_compile_definitions(flotilla_program_allocator PRIVATE FLOTILLA_WITH_MIMALLOC)
+endif()
+
 # The command line.
 file(GLOB FLOTILLA_APP_SOURCES CONFIGURE_DEPENDS apps/flotilla/*.cpp)
 add_executable(flotilla ${FLOTILLA_APP_SOURCES})
 flotilla_unity_build(flotilla)
-target_link_libraries(flotilla PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
-                      flotilla_warnings)
+# The allocator first: its malloc must come before the C library's.
+target_link_libraries(flotilla PRIVATE flotilla_program_allocator flotilla_blocks
+                      flotilla_framework CLI11::CLI11 flotilla_warnings)
 if(TARGET flotilla_generators)
   target_link_libraries(flotilla PRIVATE flotilla_generators)
 endif()

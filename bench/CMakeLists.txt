@@ -15,8 +15,8 @@ file(GLOB FLOTILLA_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*
 if(FLOTILLA_BENCH_SOURCES AND FLOTILLA_BUILD_BENCHMARK)
   add_executable(flotilla_bench ${FLOTILLA_BENCH_SOURCES})
   flotilla_unity_build(flotilla_bench)
-  target_link_libraries(flotilla_bench PRIVATE flotilla_blocks flotilla_framework CLI11::CLI11
-                        flotilla_warnings)
+  target_link_libraries(flotilla_bench PRIVATE flotilla_program_allocator flotilla_blocks
+                        flotilla_framework CLI11::CLI11 flotilla_warnings)
   target_include_directories(flotilla_bench PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(flotilla_bench PRIVATE
     FLOTILLA_BENCH_PLUGIN="$<TARGET_FILE:flotilla_test_plugin>")

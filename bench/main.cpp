@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "apps/allocator/program_allocator.hpp"
 #include "bench/baseline_comparison.hpp"
 #include "bench/chain_scaling.hpp"
 #include "bench/fcn_comparison.hpp"
@@ -16,6 +17,7 @@
 #include "framework/engine/error.hpp"
 
 int main(int argc, char** argv) {
+  flotilla::prefer_large_pages();
   flotilla::link_builtin_blocks();
   CLI::App app{
       "flotilla_bench: diagram against hand-fused baseline, formation scaling, and the Fcn block "
@@ -76,6 +78,7 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(2, 10000));
   app.add_flag("--skip-sweep", skip_sweep, "no sweep overhead");
   CLI11_PARSE(app, argc, argv);
+  std::cout << "allocator: " << flotilla::allocator_in_use() << "\n\n";
   chain.work_directory = scaling.work_directory;
   try {
     bool ok = true;

@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake ninja-build pkg-config
-  libeigen3-dev libsundials-dev libsuitesparse-dev nlohmann-json3-dev libcli11-dev
+  libeigen3-dev libsundials-dev libsuitesparse-dev nlohmann-json3-dev libcli11-dev libmimalloc-dev
   libgtest-dev googletest openmpi-bin libopenmpi-dev
   gnuplot-nox python3-jsonschema
   python3-dev pybind11-dev python3-numpy python3-pytest python3-matplotlib python3-pandas

@@ -40,6 +40,18 @@ endif()
 target_compile_options(flotilla_tests PRIVATE $<$<CONFIG:Release>:-O1>)
 gtest_discover_tests(flotilla_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 
+# The programs' allocator, in a test program linked as the command line is (the allocator
+# first): flotilla_tests itself runs on the C library's malloc.
+add_executable(flotilla_allocator_tests allocator/program_allocator_check.cpp)
+target_link_libraries(flotilla_allocator_tests PRIVATE flotilla_program_allocator
+                      GTest::gtest_main flotilla_warnings)
+target_compile_definitions(flotilla_allocator_tests PRIVATE FLOTILLA_BINARY="$<TARGET_FILE:flotilla>")
+if(FLOTILLA_WITH_MIMALLOC)
+  target_compile_definitions(flotilla_allocator_tests PRIVATE FLOTILLA_WITH_MIMALLOC)
+endif()
+add_dependencies(flotilla_allocator_tests flotilla)
+gtest_discover_tests(flotilla_allocator_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 120)
+
 # The diagram schema: every diagrams/**/*.json validates against schema/diagram.schema.json,
 # wrong documents are rejected, and its block types and parameters match `flotilla blocks`.
 # Debian's python3 (with python3-jsonschema, from scripts/setup.sh), not a python3 found first

@@ -11,6 +11,7 @@
 #include <memory>
 #include <new>
 
+#include "apps/allocator/program_allocator.hpp"
 #include "apps/flotilla/chain_command.hpp"
 #include "apps/flotilla/interrupts.hpp"
 #include "apps/flotilla/linearize_command.hpp"
@@ -213,7 +214,8 @@ int flotilla_main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("flotilla ") + flotilla::kFlotillaVersion +
                                         " (plugin ABI " +
-                                        std::to_string(FLOTILLA_PLUGIN_ABI_VERSION) + ")");
+                                        std::to_string(FLOTILLA_PLUGIN_ABI_VERSION) +
+                                        "; allocator: " + flotilla::allocator_in_use() + ")");
   // Plugins (docs/extending.md), before any command or after it: `flotilla run --plugin F`.
   std::vector<std::string> plugins;
   app.add_option("--plugin", plugins,
@@ -392,6 +394,7 @@ int flotilla_main(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  flotilla::prefer_large_pages();
   flotilla::link_builtin_blocks();
   return check_standard_output(flotilla_main(argc, argv));
 }

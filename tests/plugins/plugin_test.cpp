@@ -225,8 +225,11 @@ TEST_F(Plugins, ADiagramsPluginsListIsChecked) {
 TEST_F(Plugins, VersionIsPrinted) {
   const CommandResult r = test::run_flotilla("--version");
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_EQ(r.out, std::string("flotilla ") + kFlotillaVersion + " (plugin ABI " +
-                       std::to_string(FLOTILLA_PLUGIN_ABI_VERSION) + ")\n");
+  // The allocator it names is tested with the programs' allocator (tests/allocator/).
+  const std::string start = std::string("flotilla ") + kFlotillaVersion + " (plugin ABI " +
+                            std::to_string(FLOTILLA_PLUGIN_ABI_VERSION) + "; allocator: ";
+  EXPECT_EQ(r.out.substr(0, start.size()), start) << r.out;
+  EXPECT_TRUE(r.out.ends_with(")\n")) << r.out;
 }
 
 // FLOTILLA_PATH: a library of subsystems (and included files, and diagrams) elsewhere.
