@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <queue>
+#include <span>
 #include <string>
 
 #include "framework/engine/format.hpp"
@@ -12,29 +13,33 @@ namespace flotilla {
 namespace {
 
 // The scheduling nodes, numbered by entry and port, and the node that computes each
-// output port: node_of[entry][port].
+// output port: node_of(entry, port). Flat arrays: a diagram of 10^6 blocks makes a few
+// allocations here, not a few per block.
 struct NodeGraph {
   std::vector<ScheduleNode> nodes;
-  std::vector<std::vector<int>> node_of;
+  std::vector<int> first_port;  // first_port[entry]: its outputs' place in port_node
+  std::vector<int> port_node;
+
+  int node_of(PortId id) const { return port_node[first_port[id.entry] + id.port]; }
 };
 
 NodeGraph make_nodes(const std::vector<DiagramEntry>& entries) {
   NodeGraph g;
-  g.node_of.resize(entries.size());
+  g.first_port.reserve(entries.size());
   for (std::size_t i = 0; i < entries.size(); ++i) {
     const Block& b = *entries[i].block;
     const int entry = static_cast<int>(i);
     const int np = static_cast<int>(b.output_ports().size());
-    g.node_of[i].assign(static_cast<std::size_t>(np), -1);
+    g.first_port.push_back(static_cast<int>(g.port_node.size()));
     if (b.outputs_per_port() || entries[i].is_port) {
       for (int p = 0; p < np; ++p) {
-        g.node_of[i][p] = static_cast<int>(g.nodes.size());
+        g.port_node.push_back(static_cast<int>(g.nodes.size()));
         g.nodes.push_back({entry, p});
       }
     } else {
       const int id = static_cast<int>(g.nodes.size());
       g.nodes.push_back({entry, -1});
-      for (int p = 0; p < np; ++p) g.node_of[i][p] = id;
+      g.port_node.insert(g.port_node.end(), static_cast<std::size_t>(np), id);
     }
   }
   return g;
@@ -48,9 +53,22 @@ struct Edge {
   PortId input;
 };
 
-// The inputs that node `node` waits for, ascending.
-std::vector<int> awaited_inputs(const Block& b, const ScheduleNode& node, bool initialization) {
-  std::vector<int> inputs;
+// The edges into each node, node by node: those of node v are
+// edges[begin[v], begin[v + 1]).
+struct Predecessors {
+  std::vector<int> begin;
+  std::vector<Edge> edges;
+
+  std::span<const Edge> of(std::size_t v) const {
+    return {edges.data() + begin[v], edges.data() + begin[v + 1]};
+  }
+  std::size_t size() const { return begin.size() - 1; }
+};
+
+// The inputs that node `node` waits for, ascending, into `inputs`.
+void awaited_inputs(const Block& b, const ScheduleNode& node, bool initialization,
+                    std::vector<int>& inputs) {
+  inputs.clear();
   for (int p = 0; p < static_cast<int>(b.output_ports().size()); ++p) {
     if (node.port >= 0 && p != node.port) continue;
     for (int in : b.output_ports()[p].feedthrough_inputs) inputs.push_back(in);
@@ -59,54 +77,59 @@ std::vector<int> awaited_inputs(const Block& b, const ScheduleNode& node, bool i
     for (int in = 0; in < static_cast<int>(b.input_ports().size()); ++in) inputs.push_back(in);
   std::sort(inputs.begin(), inputs.end());
   inputs.erase(std::unique(inputs.begin(), inputs.end()), inputs.end());
-  return inputs;
 }
 
-// preds[node]: the edges into each node.
-std::vector<std::vector<Edge>> predecessors(const std::vector<DiagramEntry>& entries,
-                                            const Drivers& drivers, const NodeGraph& g,
-                                            bool initialization) {
-  std::vector<std::vector<Edge>> preds(g.nodes.size());
-  for (std::size_t v = 0; v < g.nodes.size(); ++v) {
-    const ScheduleNode& node = g.nodes[v];
-    for (int in : awaited_inputs(*entries[node.entry].block, node, initialization)) {
+Predecessors predecessors(const std::vector<DiagramEntry>& entries, const Drivers& drivers,
+                          const NodeGraph& g, bool initialization) {
+  Predecessors preds;
+  preds.begin.reserve(g.nodes.size() + 1);
+  std::vector<int> inputs;
+  for (const ScheduleNode& node : g.nodes) {
+    preds.begin.push_back(static_cast<int>(preds.edges.size()));
+    awaited_inputs(*entries[node.entry].block, node, initialization, inputs);
+    for (int in : inputs) {
       const PortId d = drivers[node.entry][in];
-      preds[v].push_back({g.node_of[d.entry][d.port], d, {node.entry, in}});
+      preds.edges.push_back({g.node_of(d), d, {node.entry, in}});
     }
   }
+  preds.begin.push_back(static_cast<int>(preds.edges.size()));
   return preds;
 }
 
 // Kahn's algorithm, the smallest ready node first. Leaves in `indegree` the edges
 // still unsatisfied: nodes with indegree > 0 are on or behind a cycle.
-std::vector<int> topological_order(const std::vector<std::vector<Edge>>& preds,
-                                   std::vector<int>& indegree) {
+std::vector<int> topological_order(const Predecessors& preds, std::vector<int>& indegree) {
   const std::size_t n = preds.size();
-  std::vector<std::vector<int>> succs(n);
+  // The successors of each node (flat, as the predecessors): succ[succ_begin[v] ...).
+  std::vector<int> succ_begin(n + 1, 0);
+  for (const Edge& e : preds.edges) ++succ_begin[e.from_node + 1];
+  for (std::size_t v = 0; v < n; ++v) succ_begin[v + 1] += succ_begin[v];
+  std::vector<int> succ(preds.edges.size());
+  std::vector<int> filled(succ_begin.begin(), succ_begin.end() - 1);
   indegree.assign(n, 0);
   for (std::size_t v = 0; v < n; ++v)
-    for (const Edge& e : preds[v]) {
-      succs[e.from_node].push_back(static_cast<int>(v));
+    for (const Edge& e : preds.of(v)) {
+      succ[filled[e.from_node]++] = static_cast<int>(v);
       ++indegree[v];
     }
   std::priority_queue<int, std::vector<int>, std::greater<>> ready;
   for (std::size_t v = 0; v < n; ++v)
     if (indegree[v] == 0) ready.push(static_cast<int>(v));
   std::vector<int> order;
+  order.reserve(n);
   while (!ready.empty()) {
     const int v = ready.top();
     ready.pop();
     order.push_back(v);
-    for (int w : succs[v])
-      if (--indegree[w] == 0) ready.push(w);
+    for (int k = succ_begin[v]; k < succ_begin[v + 1]; ++k)
+      if (--indegree[succ[k]] == 0) ready.push(succ[k]);
   }
   return order;
 }
 
 // One cycle among the unsorted nodes, as its edges in the direction of the signal:
 // walks predecessors from the first unsorted node until a node repeats.
-std::vector<Edge> find_cycle(const std::vector<std::vector<Edge>>& preds,
-                             const std::vector<int>& indegree) {
+std::vector<Edge> find_cycle(const Predecessors& preds, const std::vector<int>& indegree) {
   std::vector<int> position(preds.size(), -1);
   int v = 0;
   while (indegree[v] == 0) ++v;
@@ -115,7 +138,7 @@ std::vector<Edge> find_cycle(const std::vector<std::vector<Edge>>& preds,
   while (position[v] < 0) {
     position[v] = static_cast<int>(visited.size());
     visited.push_back(v);
-    for (const Edge& e : preds[v])
+    for (const Edge& e : preds.of(static_cast<std::size_t>(v)))
       if (indegree[e.from_node] > 0) {
         walk.push_back(e);
         v = e.from_node;
