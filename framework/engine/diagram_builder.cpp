@@ -47,9 +47,8 @@ void DiagramBuilder::add_port(const std::string& name, int width, std::string de
   entries_.back().description = std::move(description);
 }
 
-void DiagramBuilder::connect(const std::string& from, const std::string& to,
-                             SourceLocation origin) {
-  connections_.push_back({from, to, std::move(origin)});
+void DiagramBuilder::connect(std::string from, std::string to, SourceLocation origin) {
+  connections_.push_back({std::move(from), std::move(to), std::move(origin)});
 }
 
 System DiagramBuilder::build() && {

@@ -43,7 +43,7 @@ class DiagramBuilder {
   void add_port(const std::string& name, int width, std::string description, SourceLocation origin);
   // Connects output "block.port" to input "block.port" ("block" alone where the block
   // has one port of that direction).
-  void connect(const std::string& from, const std::string& to, SourceLocation origin = {});
+  void connect(std::string from, std::string to, SourceLocation origin = {});
 
   // Throws DiagramError for unknown blocks or ports, width mismatches, inputs left
   // unconnected or connected twice, algebraic and initialisation loops, buffers too

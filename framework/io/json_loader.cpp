@@ -198,7 +198,7 @@ class Loader {
     if (is_subsystem)
       declare_subsystem(here, spec, at, name, params, local);
     else
-      declare_typed(here, spec, at, name, params, local);
+      declare_typed(here, spec, at, name, std::move(params), local);
     here.locals.emplace(name, std::move(local));
   }
 
@@ -226,7 +226,7 @@ class Loader {
 
   // A block of a registered type: an Inport or Outport (a port of the builder) or a leaf.
   void declare_typed(FileContext& here, const Json& spec, const SourceLocation& at,
-                     const std::string& name, const Json& params, LocalBlock& local) {
+                     const std::string& name, Json params, LocalBlock& local) {
     const std::string type = string_at(spec, "type", at);
     if (spec.contains("variants"))
       throw DiagramError(at / "/variants", "only a subsystem instance binds variants");
@@ -251,23 +251,22 @@ class Loader {
     });
     // Params and blocks locate their errors by pointer ("/blocks/3/params/gain: ...");
     // load_file locates them in this file.
-    builder_.add(
-        full,
-        Registry::global().make(
-            type, Params(with_file_paths(*block_type, params, here.file), at.pointer + "/params")),
-        at, type, std::move(state_options));
+    builder_.add(full,
+                 Registry::global().make(
+                     type, Params(with_file_paths(*block_type, std::move(params), here.file),
+                                  at.pointer + "/params")),
+                 at, type, std::move(state_options));
   }
 
   // The parameters with every one documented as a "file" (FromFile's data) made relative
   // to the folder of `file`, the diagram file that declares the block, as a subsystem file
   // or an $include is; an absolute path stays as it is.
-  static Json with_file_paths(const BlockType& type, const Json& params, const std::string& file) {
-    Json out = params;
+  static Json with_file_paths(const BlockType& type, Json params, const std::string& file) {
     for (const ParamDoc& doc : type.params)
-      if (doc.type == "file" && out.contains(doc.name) && out[doc.name].is_string() &&
-          !out[doc.name].get<std::string>().empty())
-        out[doc.name] = subsystem_file(file, out[doc.name].get<std::string>());
-    return out;
+      if (doc.type == "file" && params.contains(doc.name) && params[doc.name].is_string() &&
+          !params[doc.name].get<std::string>().empty())
+        params[doc.name] = subsystem_file(file, params[doc.name].get<std::string>());
+    return params;
   }
 
   // A block's "atol" (a number, or an array of one number per continuous state) and
@@ -341,25 +340,29 @@ class Loader {
     if (!spec.contains("from") || !spec.contains("to"))
       throw DiagramError(at, "a connection needs \"from\" and \"to\"");
     const std::string from = string_at(spec, "from", at);
-    const std::string src = resolve_endpoint(here.locals, from, true, at / "/from", here.prefix);
-    std::vector<std::pair<std::string, SourceLocation>> targets;
+    const std::string src = resolve_endpoint(here.locals, from, true, {at, "/from"}, here.prefix);
     const Json& to = spec["to"];
     if (to.is_string()) {
-      targets.emplace_back(to.get<std::string>(), at / "/to");
-    } else if (to.is_array() && !to.empty()) {
-      for (std::size_t i = 0; i < to.size(); ++i) {
-        const SourceLocation target_at = at / ("/to/" + std::to_string(i));
-        if (!to[i].is_string())
-          throw DiagramError(target_at, "expected \"block.port\", got " + type_name(to[i]));
-        targets.emplace_back(to[i].get<std::string>(), target_at);
-      }
-    } else {
+      builder_.connect(src,
+                       resolve_endpoint(here.locals, to.get_ref<const std::string&>(), false,
+                                        {at, "/to"}, here.prefix),
+                       at);
+      return;
+    }
+    if (!to.is_array() || to.empty())
       throw DiagramError(
           at / "/to", "expected \"block.port\" or a non-empty array of them, got " + type_name(to));
-    }
-    for (const auto& [target, target_at] : targets)
-      builder_.connect(src, resolve_endpoint(here.locals, target, false, target_at, here.prefix),
+    for (std::size_t i = 0; i < to.size(); ++i)
+      if (!to[i].is_string())
+        throw DiagramError(at / ("/to/" + std::to_string(i)),
+                           "expected \"block.port\", got " + type_name(to[i]));
+    for (std::size_t i = 0; i < to.size(); ++i) {
+      const std::string member = "/to/" + std::to_string(i);
+      builder_.connect(src,
+                       resolve_endpoint(here.locals, to[i].get_ref<const std::string&>(), false,
+                                        {at, member}, here.prefix),
                        at);
+    }
   }
 
   static void read_log(const Json& log, const std::string& file, const LocalBlocks& locals,

@@ -27,7 +27,7 @@ bool contains(const std::vector<std::string>& names, const std::string& name) {
 // An exported port of a subsystem instance, as a source (one of its outputs) or not.
 std::string subsystem_port(const LocalBlock& local, const std::string& block,
                            const std::string& port, const std::string& ref, bool source,
-                           const SourceLocation& at, const std::string& prefix) {
+                           const EndpointAt& at, const std::string& prefix) {
   const auto& ports = source ? local.outports : local.inports;
   const auto& other = source ? local.inports : local.outports;
   std::string p = port;
@@ -35,11 +35,12 @@ std::string subsystem_port(const LocalBlock& local, const std::string& block,
   if (!contains(ports, p)) {
     const bool wrong_direction = contains(other, p);
     throw DiagramError(
-        at, (wrong_direction ? "'" + ref + "' is an " + (source ? "input" : "output") +
-                                   " of subsystem '" + block + "'; "
-                             : "subsystem '" + block + "' (" + local.file + ") has no " +
-                                   (source ? "output" : "input") + " port '" + p + "'; ") +
-                "its " + (source ? "outputs" : "inputs") + ": " + join_or_none(ports));
+        at.location(),
+        (wrong_direction ? "'" + ref + "' is an " + (source ? "input" : "output") +
+                               " of subsystem '" + block + "'; "
+                         : "subsystem '" + block + "' (" + local.file + ") has no " +
+                               (source ? "output" : "input") + " port '" + p + "'; ") +
+            "its " + (source ? "outputs" : "inputs") + ": " + join_or_none(ports));
   }
   return prefix + block + "/" + p + (source ? ".y" : ".u");
 }
@@ -47,14 +48,14 @@ std::string subsystem_port(const LocalBlock& local, const std::string& block,
 }  // namespace
 
 std::string resolve_endpoint(const LocalBlocks& locals, const std::string& ref, bool source,
-                             const SourceLocation& at, const std::string& prefix) {
+                             const EndpointAt& at, const std::string& prefix) {
   const auto [block, port] = split(ref);
   auto it = locals.find(block);
   if (it == locals.end()) {
     std::vector<std::string> known;
     for (const auto& [k, v] : locals) known.push_back(k);
-    throw DiagramError(at, "unknown block '" + shown(block) + "' in '" + shown(ref) +
-                               "' (blocks here: " + join_or_none(known) + ")");
+    throw DiagramError(at.location(), "unknown block '" + shown(block) + "' in '" + shown(ref) +
+                                          "' (blocks here: " + join_or_none(known) + ")");
   }
   const LocalBlock& local = it->second;
   switch (local.kind) {
@@ -63,17 +64,20 @@ std::string resolve_endpoint(const LocalBlocks& locals, const std::string& ref, 
     case Kind::kInport:
       if (!source)
         throw DiagramError(
-            at, "'" + ref + "' is an Inport: inside its diagram it is a source, not a destination");
+            at.location(),
+            "'" + ref + "' is an Inport: inside its diagram it is a source, not a destination");
       if (!port.empty() && port != "y")
-        throw DiagramError(at, "Inport '" + block + "' has one output; write '" + block + "'");
+        throw DiagramError(at.location(),
+                           "Inport '" + block + "' has one output; write '" + block + "'");
       return prefix + block + ".y";
     case Kind::kOutport:
       if (source)
         throw DiagramError(
-            at,
+            at.location(),
             "'" + ref + "' is an Outport: inside its diagram it is a destination, not a source");
       if (!port.empty() && port != "u")
-        throw DiagramError(at, "Outport '" + block + "' has one input; write '" + block + "'");
+        throw DiagramError(at.location(),
+                           "Outport '" + block + "' has one input; write '" + block + "'");
       return prefix + block + ".u";
     case Kind::kSubsystem:
       return subsystem_port(local, block, port, ref, source, at, prefix);

@@ -6,6 +6,7 @@
 // "variants", checked against the subsystem file).
 #include <map>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "framework/engine/error.hpp"
@@ -26,10 +27,19 @@ struct LocalBlock {
 // The blocks of one file by name.
 using LocalBlocks = std::map<std::string, LocalBlock>;
 
+// Where a connection's endpoint is written: the connection and its member ("/from",
+// "/to/2"), joined only for an error (a diagram of 10^5 connections makes none).
+struct EndpointAt {
+  const SourceLocation& connection;
+  std::string_view member;
+
+  SourceLocation location() const { return connection / std::string(member); }
+};
+
 // The flat name of the port that `ref` ("block.port" or "block") names in a file whose
 // instance path is `prefix`: an output if `source`, else an input; `at` locates ref.
 std::string resolve_endpoint(const LocalBlocks& locals, const std::string& ref, bool source,
-                             const SourceLocation& at, const std::string& prefix);
+                             const EndpointAt& at, const std::string& prefix);
 
 // The signal that a log entry of the top-level file names: a subsystem's exported output
 // or an Inport/Outport becomes the flat signal behind it; others are left to the System.
