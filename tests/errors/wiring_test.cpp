@@ -11,6 +11,33 @@ TEST(ErrorsWiring, UnknownBlockListsTheBlocks) {
                                           "'gain.u'", "blocks here: c, g"}));
 }
 
+TEST(ErrorsWiring, UnknownSourceBlockIsLocatedAtFrom) {
+  const auto path = bad("wiring/unknown_source_block.json");
+  EXPECT_TRUE(Mentions(load_error(path), {path, "/connections/0/from: ", "unknown block 'const'",
+                                          "'const.y'", "blocks here: c, g"}));
+}
+
+// A connection to several inputs: each target is located by its index.
+TEST(ErrorsWiring, UnknownBlockInAFanOutIsLocatedByItsIndex) {
+  const auto path = bad("wiring/unknown_block_in_fanout.json");
+  EXPECT_TRUE(Mentions(load_error(path), {path, "/connections/0/to/1: ", "unknown block 'gain'",
+                                          "'gain.u'", "blocks here: c, g"}));
+}
+
+// Every target is checked to be a string before any is resolved: the number at index 1 is
+// reported, not the unknown block at index 0.
+TEST(ErrorsWiring, FanOutTargetThatIsNotAStringComesFirst) {
+  const auto path = bad("wiring/fanout_target_not_a_string.json");
+  const std::string message = load_error(path);
+  EXPECT_TRUE(Mentions(message, {path, "/connections/0/to/1: ", "expected \"block.port\", got"}));
+  EXPECT_EQ(message.find("nosuch"), std::string::npos) << message;
+}
+
+TEST(ErrorsWiring, EmptyFanOut) {
+  const auto path = bad("wiring/fanout_empty.json");
+  EXPECT_TRUE(Mentions(load_error(path), {path, "/connections/0/to: ", "non-empty array"}));
+}
+
 TEST(ErrorsWiring, UnknownPortListsThePorts) {
   const auto path = bad("wiring/unknown_port.json");
   EXPECT_TRUE(Mentions(load_error(path), {path, "/connections/1", "block 's'", "no input port 'u3'",
