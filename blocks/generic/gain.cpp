@@ -21,6 +21,11 @@ void Gain::outputs(const Context& ctx) const {
     ctx.output(0).noalias() = matrix_ * ctx.input(0);
 }
 
+std::optional<SignedSum> Gain::signed_sum() const {
+  if (matrix_.size() != 0) return std::nullopt;
+  return SignedSum{scalar_, {}};
+}
+
 // clang-format off
 FLOTILLA_REGISTER_BLOCK(gain, {
   .name = "Gain",

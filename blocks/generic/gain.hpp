@@ -11,6 +11,7 @@ class Gain final : public Block {
   explicit Gain(Eigen::MatrixXd gain);
   Gain(double gain, int width);
   void outputs(const Context& ctx) const override;
+  std::optional<SignedSum> signed_sum() const override;  // a scalar gain: y = K u
 
  private:
   Eigen::MatrixXd matrix_;  // empty when scalar

@@ -29,6 +29,10 @@ void Sum::outputs(const Context& ctx) const {
   }
 }
 
+std::optional<SignedSum> Sum::signed_sum() const {
+  return SignedSum{negative(0) ? -1.0 : 1.0, std::string_view(signs_).substr(1)};
+}
+
 // clang-format off
 FLOTILLA_REGISTER_BLOCK(sum, {
   .name = "Sum",

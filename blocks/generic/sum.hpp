@@ -11,6 +11,7 @@ class Sum final : public Block {
  public:
   Sum(const std::string& signs, int width);
   void outputs(const Context& ctx) const override;
+  std::optional<SignedSum> signed_sum() const override;  // the same sum, its signs
 
  private:
   bool negative(std::size_t i) const { return signs_[i] == '-'; }

@@ -47,6 +47,7 @@
 #include "framework/engine/error.hpp"
 #include "framework/engine/event_context.hpp"
 #include "framework/engine/sample_time.hpp"
+#include "framework/engine/signed_sum.hpp"
 
 namespace flotilla {
 
@@ -109,6 +110,11 @@ class Block {
   // Computes one output port; only called for blocks that declared outputs per port.
   virtual void output(const Context& ctx, int port) const;
   bool outputs_per_port() const { return declared_->outputs_per_port; }
+  // The signed sum that outputs() computes, for a block whose one output is one
+  // (signed_sum.hpp: a scalar Gain, a Sum): its inputs all of the output's width, no state,
+  // outputs() nothing else. The simulator then computes it without calling outputs().
+  // Default: none.
+  virtual std::optional<SignedSum> signed_sum() const { return std::nullopt; }
   virtual void derivatives(const Context& /*ctx*/, VectorMap /*xdot*/) const {}
   virtual void update(const Context& /*ctx*/, VectorMap /*xd_next*/) const {}
   // Default: all states start at zero. Inputs are valid here only for blocks that

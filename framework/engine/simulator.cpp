@@ -93,6 +93,7 @@ Simulator::Simulator(const System& system, SolverSettings settings)
     if (!blocks[step.block].block->is_discrete()) continuous_order_.push_back(step);
   std::vector<char> with_state(blocks.size(), 0);
   for (int b : stateful_blocks_) with_state[b] = 1;
+  bind_signed_sums();
   all_steps_ = calls(system_.execution_order());
   continuous_steps_ = calls(continuous_order_);
   rhs_steps_ = calls(steps_read_by(system_, continuous_order_, with_state));
@@ -133,7 +134,11 @@ const SparsityPattern* Simulator::jacobian_pattern() {
 }
 
 std::vector<StepCall> Simulator::calls(const std::vector<OutputStep>& steps) const {
-  return step_calls(system_, contexts_, steps);
+  std::vector<StepCall> calls = step_calls(system_, contexts_, steps);
+  for (StepCall& call : calls)
+    if (const int k = signed_sum_of_[static_cast<std::size_t>(call.index)]; k >= 0)
+      call.sum = &signed_sums_[static_cast<std::size_t>(k)];
+  return calls;
 }
 
 void Simulator::compute_outputs(const std::vector<StepCall>& steps, bool at_hit) {
@@ -230,7 +235,9 @@ void Simulator::initialize() {
   for (const OutputStep& step : system_.initialization_order()) {
     init_block(step.block);
     const Block& block = *blocks[step.block].block;
-    if (step.port < 0)
+    if (const int k = signed_sum_of_[static_cast<std::size_t>(step.block)]; k >= 0)
+      signed_sums_[static_cast<std::size_t>(k)].run();  // as the loops compute it
+    else if (step.port < 0)
       block.outputs(context(step.block));
     else
       block.output(context(step.block), step.port);

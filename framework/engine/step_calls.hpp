@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "framework/engine/block.hpp"
+#include "framework/engine/signed_sum.hpp"
 #include "framework/engine/system.hpp"
 
 namespace flotilla {
@@ -20,9 +21,13 @@ struct StepCall {
   int index = 0;  // the block's index in the System
   int rate = -1;  // its sample time index; -1 if it is continuous
   bool discrete = false;
+  // The block's output as a signed sum the loop computes itself (signed_sum.hpp), or null.
+  const SignedSumCall* sum = nullptr;
 
   void run() const {
-    if (port < 0)
+    if (sum != nullptr)
+      sum->run();
+    else if (port < 0)
       block->outputs(*context);
     else
       block->output(*context, port);
