@@ -48,11 +48,12 @@ const std::vector<double>& special_values() {
   return v;
 }
 
-// Whether element k of two inputs or more is NaN.
-bool two_nans(const std::vector<std::vector<double>>& u, int k) {
-  int nans = 0;
-  for (const auto& ui : u) nans += std::isnan(ui[static_cast<std::size_t>(k)]) ? 1 : 0;
-  return nans >= 2;
+// Whether element k of two inputs or more is NaN or infinite: then two NaNs may meet in
+// the sum (two inputs', or one input's and the one inf - inf makes).
+bool two_not_finite(const std::vector<std::vector<double>>& u, int k) {
+  int count = 0;
+  for (const auto& ui : u) count += std::isfinite(ui[static_cast<std::size_t>(k)]) ? 0 : 1;
+  return count >= 2;
 }
 
 // The block's output through outputs() and through its SignedSum, on the same inputs:
@@ -89,8 +90,9 @@ void expect_same_bits(const Block& block, int inputs, int width) {
       call.run();
       for (int k = 0; k < width; ++k) {
         // To the bit, but for which NaN a sum of two NaNs keeps: IEEE 754 leaves it open,
-        // and a compiler may order an addition's operands either way.
-        if (std::isnan(y_block[k]) && std::isnan(y_loop[k]) && two_nans(u, k)) continue;
+        // and a compiler may order an addition's operands either way (GCC does at -O1:
+        // -inf - (-inf) + NaN gave the generated NaN in one and the input's in the other).
+        if (std::isnan(y_block[k]) && std::isnan(y_loop[k]) && two_not_finite(u, k)) continue;
         ASSERT_EQ(std::memcmp(&y_block[k], &y_loop[k], sizeof(double)), 0)
             << "values " << a << ", " << b << ", element " << k << ": " << y_block[k] << " against "
             << y_loop[k];
