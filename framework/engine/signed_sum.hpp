@@ -11,6 +11,8 @@
 // (docs/performance.md).
 #include <string_view>
 
+#include "framework/engine/context.hpp"
+
 namespace flotilla {
 
 struct SignedSum {
@@ -18,20 +20,21 @@ struct SignedSum {
   std::string_view later_signs;  // '+' or '-' for inputs 2, 3, ... (in the block's storage)
 };
 
-// One block's SignedSum with its signals resolved (pointers into the simulator's buffer).
+// One block's SignedSum on its signals: its output's values and its context's input
+// slices (which a linearization points at perturbed values and back).
 struct SignedSumCall {
   double* y = nullptr;
-  const double* const* inputs = nullptr;  // `count` of them
-  const char* later_signs = nullptr;      // count - 1 of them
+  const Slice* inputs = nullptr;      // `count` of them
+  const char* later_signs = nullptr;  // count - 1 of them
   double first_factor = 1.0;
   int count = 0;
   int width = 0;
 
   void run() const {
-    const double* u = inputs[0];
+    const double* u = inputs[0].data;
     for (int k = 0; k < width; ++k) y[k] = first_factor * u[k];
     for (int i = 1; i < count; ++i) {
-      u = inputs[i];
+      u = inputs[i].data;
       if (later_signs[i - 1] == '-')
         for (int k = 0; k < width; ++k) y[k] -= u[k];
       else

@@ -232,15 +232,10 @@ void Simulator::initialize() {
         VectorMap(xd_.data() + sb.discrete_offset, block.discrete_state_size()));
     block.initial_modes(context(b), VectorMap(modes_.data() + mode_offsets_[b], block.mode_size()));
   };
-  for (const OutputStep& step : system_.initialization_order()) {
-    init_block(step.block);
-    const Block& block = *blocks[step.block].block;
-    if (const int k = signed_sum_of_[static_cast<std::size_t>(step.block)]; k >= 0)
-      signed_sums_[static_cast<std::size_t>(k)].run();  // as the loops compute it
-    else if (step.port < 0)
-      block.outputs(context(step.block));
-    else
-      block.output(context(step.block), step.port);
+  // The outputs computed as the loops compute them (a signed sum by the simulator).
+  for (const StepCall& call : calls(system_.initialization_order())) {
+    init_block(call.index);
+    call.run();
   }
   for (std::size_t b = 0; b < blocks.size(); ++b) init_block(static_cast<int>(b));
   for (double v : x_)

@@ -180,7 +180,6 @@ class Simulator final : private OdeSystem {
   std::vector<StepCall> calls(const std::vector<OutputStep>& steps) const;
   void bind_signed_sums();
   void refresh_signed_sums();
-  void follow_input_slices();
   void initialize();
   void read_block_options();
   std::unique_ptr<Integrator> integrator_for_run();
@@ -243,9 +242,8 @@ class Simulator final : private OdeSystem {
   std::vector<const Context*> contexts_;         // per block, into context_storage_
   const Context& context(int b) const { return *contexts_[static_cast<std::size_t>(b)]; }
   // The blocks whose output the loops compute as a signed sum (signed_sum.hpp): the calls,
-  // their inputs' pointers, and per block its call's index (-1: the block is called).
+  // and per block its call's index (-1: the block is called).
   std::vector<SignedSumCall> signed_sums_;
-  std::vector<const double*> signed_sum_inputs_;
   std::vector<int> signed_sum_of_;
   std::vector<OutputStep> continuous_order_;  // execution order without discrete blocks
   // The loops' calls (step_calls.hpp): the whole execution order, continuous_order_, the

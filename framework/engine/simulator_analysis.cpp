@@ -35,7 +35,6 @@ void Simulator::set_input_points(const std::vector<InputPoint>& points) {
   for (const PerturbedInput& p : perturbed_inputs_)
     input_slices_[p.block][p.port].data = const_cast<double*>(p.driver);
   perturbed_inputs_.clear();
-  follow_input_slices();
   const auto& blocks = system_.blocks();
   std::vector<int> first_element;  // per point: its first index into the perturbation
   input_point_size_ = 0;
@@ -79,7 +78,6 @@ void Simulator::set_input_points(const std::vector<InputPoint>& points) {
   perturbed_values_.assign(static_cast<std::size_t>(buffer), 0.0);
   for (const PerturbedInput& p : perturbed_inputs_)
     input_slices_[p.block][p.port].data = perturbed_values_.data() + p.buffer;
-  follow_input_slices();
 }
 
 void Simulator::refresh_perturbed_inputs(int block, const double* u) {

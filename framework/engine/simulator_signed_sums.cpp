@@ -31,27 +31,17 @@ std::optional<SignedSum> checked_signed_sum(const SystemBlock& sb) {
 void Simulator::bind_signed_sums() {
   const auto& blocks = system_.blocks();
   signed_sum_of_.assign(blocks.size(), -1);
-  std::vector<std::optional<SignedSum>> sums(blocks.size());
-  std::size_t calls = 0, inputs = 0;
-  for (std::size_t b = 0; b < blocks.size(); ++b) {
-    sums[b] = checked_signed_sum(blocks[b]);
-    if (!sums[b]) continue;
-    ++calls;
-    inputs += blocks[b].block->input_ports().size();
-  }
   signed_sums_.clear();
-  signed_sums_.reserve(calls);  // the StepCalls point into it: no reallocation
-  signed_sum_inputs_.clear();
-  signed_sum_inputs_.reserve(inputs);  // the calls point into it
   for (std::size_t b = 0; b < blocks.size(); ++b) {
-    if (!sums[b]) continue;
-    const std::size_t first_input = signed_sum_inputs_.size();
-    for (const Slice& in : input_slices_[b]) signed_sum_inputs_.push_back(in.data);
+    const std::optional<SignedSum> sum = checked_signed_sum(blocks[b]);
+    if (!sum) continue;
     signed_sum_of_[b] = static_cast<int>(signed_sums_.size());
-    signed_sums_.push_back({output_slices_[b][0].data, signed_sum_inputs_.data() + first_input,
-                            sums[b]->later_signs.data(), sums[b]->first_factor,
+    signed_sums_.push_back({output_slices_[b][0].data, input_slices_[b].data(),
+                            sum->later_signs.data(), sum->first_factor,
                             static_cast<int>(input_slices_[b].size()), output_slices_[b][0].size});
   }
+  // The StepCalls made from here on point into signed_sums_: only refresh_signed_sums
+  // changes it after this, in place.
 }
 
 // After the System's blocks were replaced by blocks of the same structure (a sweep's next
@@ -67,19 +57,6 @@ void Simulator::refresh_signed_sums() {
     SignedSumCall& call = signed_sums_[static_cast<std::size_t>(k)];
     call.first_factor = sum->first_factor;
     call.later_signs = sum->later_signs.data();
-  }
-}
-
-// After input slices were pointed elsewhere (set_input_points: a linearization's perturbed
-// inputs, and back): the signed sums read their inputs where the slices point.
-void Simulator::follow_input_slices() {
-  for (std::size_t b = 0; b < signed_sum_of_.size(); ++b) {
-    const int k = signed_sum_of_[b];
-    if (k < 0) continue;
-    const SignedSumCall& call = signed_sums_[static_cast<std::size_t>(k)];
-    const auto first = static_cast<std::size_t>(call.inputs - signed_sum_inputs_.data());
-    for (std::size_t i = 0; i < input_slices_[b].size(); ++i)
-      signed_sum_inputs_[first + i] = input_slices_[b][i].data;
   }
 }
 

@@ -341,14 +341,14 @@ class Loader {
       throw DiagramError(at, "a connection needs \"from\" and \"to\"");
     const std::string from = string_at(spec, "from", at);
     const std::string src = resolve_endpoint(here.locals, from, true, {at, "/from"}, here.prefix);
-    const Json& to = spec["to"];
-    if (to.is_string()) {
+    const auto connect_to = [&](const Json& target, std::string_view member) {
       builder_.connect(src,
-                       resolve_endpoint(here.locals, to.get_ref<const std::string&>(), false,
-                                        {at, "/to"}, here.prefix),
+                       resolve_endpoint(here.locals, target.get_ref<const std::string&>(), false,
+                                        {at, member}, here.prefix),
                        at);
-      return;
-    }
+    };
+    const Json& to = spec["to"];
+    if (to.is_string()) return connect_to(to, "/to");
     if (!to.is_array() || to.empty())
       throw DiagramError(
           at / "/to", "expected \"block.port\" or a non-empty array of them, got " + type_name(to));
@@ -356,13 +356,7 @@ class Loader {
       if (!to[i].is_string())
         throw DiagramError(at / ("/to/" + std::to_string(i)),
                            "expected \"block.port\", got " + type_name(to[i]));
-    for (std::size_t i = 0; i < to.size(); ++i) {
-      const std::string member = "/to/" + std::to_string(i);
-      builder_.connect(src,
-                       resolve_endpoint(here.locals, to[i].get_ref<const std::string&>(), false,
-                                        {at, member}, here.prefix),
-                       at);
-    }
+    for (std::size_t i = 0; i < to.size(); ++i) connect_to(to[i], "/to/" + std::to_string(i));
   }
 
   static void read_log(const Json& log, const std::string& file, const LocalBlocks& locals,

@@ -67,16 +67,12 @@ void expect_same_bits(const Block& block, int inputs, int width) {
   std::vector<double> y_block(static_cast<std::size_t>(width)),
       y_loop(static_cast<std::size_t>(width));
   std::vector<Slice> in_slices;
-  std::vector<const double*> in_pointers;
-  for (auto& ui : u) {
-    in_slices.push_back({ui.data(), width});
-    in_pointers.push_back(ui.data());
-  }
+  for (auto& ui : u) in_slices.push_back({ui.data(), width});
   const Slice out_slice{y_block.data(), width};
   const SharedValues shared;
   const Context ctx(&shared, in_slices, std::span<const Slice>(&out_slice, 1), 0, 0, 0, 0);
-  const SignedSumCall call{
-      y_loop.data(), in_pointers.data(), sum->later_signs.data(), sum->first_factor, inputs, width};
+  const SignedSumCall call{y_loop.data(),     in_slices.data(), sum->later_signs.data(),
+                           sum->first_factor, inputs,           width};
   std::size_t n = 0;
   for (std::size_t a = 0; a < values.size(); ++a)
     for (std::size_t b = 0; b < values.size(); ++b) {
