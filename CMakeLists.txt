@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.22)
 project(flotilla VERSION 0.2.0 LANGUAGES CXX)
 # The plugin ABI (cmake/version.hpp.in): raised whenever Block, Context, BlockType or the
 # plugin entry point change, so that a plugin built against another one is refused.
-set(FLOTILLA_PLUGIN_ABI_VERSION 3)
+set(FLOTILLA_PLUGIN_ABI_VERSION 4)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

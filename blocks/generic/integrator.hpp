@@ -32,6 +32,8 @@ class Integrator final : public Block {
   void zero_crossings(const Context& ctx, std::span<double> g) const override;
   void on_zero_crossing(const Context& ctx, EventContext& event) const override;
   void major_step(const Context& ctx, EventContext& event) const override;
+  // y = x, xdot = u: the simulator copies them itself (Block::is_plain_integrator).
+  bool is_plain_integrator() const override { return !limited_; }
 
  private:
   void declare_limits(std::vector<ZeroCrossingSurface>& surfaces);

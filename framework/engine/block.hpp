@@ -115,6 +115,11 @@ class Block {
   // outputs() nothing else. The simulator then computes it without calling outputs().
   // Default: none.
   virtual std::optional<SignedSum> signed_sum() const { return std::nullopt; }
+  // Whether the block is a plain integrator: one output, its continuous state (y = x),
+  // and the state's derivative its first input (xdot = u_1), all of the state's width,
+  // outputs() and derivatives() nothing else (an Integrator without limits). The simulator
+  // then copies them without calling the block. Default: no.
+  virtual bool is_plain_integrator() const { return false; }
   virtual void derivatives(const Context& /*ctx*/, VectorMap /*xdot*/) const {}
   virtual void update(const Context& /*ctx*/, VectorMap /*xd_next*/) const {}
   // Default: all states start at zero. Inputs are valid here only for blocks that

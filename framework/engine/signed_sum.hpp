@@ -25,7 +25,7 @@ struct SignedSum {
 struct SignedSumCall {
   double* y = nullptr;
   const Slice* inputs = nullptr;      // `count` of them
-  const char* later_signs = nullptr;  // count - 1 of them
+  const char* later_signs = nullptr;  // count - 1 of them (the simulator's copy)
   double first_factor = 1.0;
   int count = 0;
   int width = 0;

@@ -93,11 +93,15 @@ Simulator::Simulator(const System& system, SolverSettings settings)
     if (!blocks[step.block].block->is_discrete()) continuous_order_.push_back(step);
   std::vector<char> with_state(blocks.size(), 0);
   for (int b : stateful_blocks_) with_state[b] = 1;
-  bind_signed_sums();
+  bind_signed_sums(layout);
+  bind_plain_integrators(layout);
   all_steps_ = calls(system_.execution_order());
   continuous_steps_ = calls(continuous_order_);
   rhs_steps_ = calls(steps_read_by(system_, continuous_order_, with_state));
   derivatives_ = derivative_calls(system_, contexts_, stateful_blocks_);
+  for (DerivativeCall& d : derivatives_)
+    if (state_copy_of_[static_cast<std::size_t>(d.index)] >= 0)
+      d.copied_input = &input_slices_[static_cast<std::size_t>(d.index)][0];
   read_block_options();
 }
 
@@ -138,6 +142,8 @@ std::vector<StepCall> Simulator::calls(const std::vector<OutputStep>& steps) con
   for (StepCall& call : calls)
     if (const int k = signed_sum_of_[static_cast<std::size_t>(call.index)]; k >= 0)
       call.sum = &signed_sums_[static_cast<std::size_t>(k)];
+    else if (const int c = state_copy_of_[static_cast<std::size_t>(call.index)]; c >= 0)
+      call.state_copy = &state_copies_[static_cast<std::size_t>(c)];
   return calls;
 }
 
@@ -158,15 +164,19 @@ void Simulator::compute_outputs(const std::vector<StepCall>& steps, bool at_hit)
 // The outputs of `steps` at the current values, nothing skipped (the right-hand side's and
 // the root function's: allocates nothing).
 void Simulator::run_steps(const std::vector<StepCall>& steps) {
-  // The block a few steps ahead is fetched early: blocks live wherever the loader allocated
-  // them, so the hardware cannot guess their addresses (a diagram of 10^5 blocks misses the
-  // cache on each one otherwise).
+  // The block a few steps ahead is fetched early if it will be called: blocks live wherever
+  // the loader allocated them, so the hardware cannot guess their addresses (a diagram of
+  // 10^5 blocks misses the cache on each one otherwise). The loops' own calls (a signed
+  // sum, a state copy) read arrays in execution order instead.
   constexpr std::size_t kAhead = 8;
   const std::size_t n = steps.size();
   for (std::size_t i = 0; i < n; ++i) {
     if (i + kAhead < n) {
-      __builtin_prefetch(steps[i + kAhead].block);
-      __builtin_prefetch(steps[i + kAhead].context);
+      const StepCall& ahead = steps[i + kAhead];
+      if (ahead.sum == nullptr && ahead.state_copy == nullptr) {
+        __builtin_prefetch(ahead.block);
+        __builtin_prefetch(ahead.context);
+      }
     }
     steps[i].run();
   }
@@ -176,8 +186,7 @@ int Simulator::rhs(double t, const double* x, double* xdot) {
   shared_.time = t;
   shared_.continuous_state = x;
   run_steps(rhs_steps_);
-  for (const DerivativeCall& d : derivatives_)
-    d.block->derivatives(*d.context, VectorMap(xdot + d.state_offset, d.state_size));
+  for (const DerivativeCall& d : derivatives_) d.run(xdot);
   const int n = system_.state_size();
   for (int i = 0; i < n; ++i)
     if (!std::isfinite(xdot[i])) {

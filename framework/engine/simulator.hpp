@@ -178,8 +178,9 @@ class Simulator final : private OdeSystem {
   void compute_outputs(const std::vector<StepCall>& steps, bool at_hit);
   void run_steps(const std::vector<StepCall>& steps);
   std::vector<StepCall> calls(const std::vector<OutputStep>& steps) const;
-  void bind_signed_sums();
-  void refresh_signed_sums();
+  void bind_signed_sums(const std::vector<int>& layout);
+  void bind_plain_integrators(const std::vector<int>& layout);
+  void refresh_inline_calls();
   void initialize();
   void read_block_options();
   std::unique_ptr<Integrator> integrator_for_run();
@@ -243,8 +244,13 @@ class Simulator final : private OdeSystem {
   const Context& context(int b) const { return *contexts_[static_cast<std::size_t>(b)]; }
   // The blocks whose output the loops compute as a signed sum (signed_sum.hpp): the calls,
   // and per block its call's index (-1: the block is called).
-  std::vector<SignedSumCall> signed_sums_;
+  std::vector<SignedSumCall> signed_sums_;  // in execution order
   std::vector<int> signed_sum_of_;
+  std::vector<char> signed_sum_signs_;  // the calls' signs, copied from their blocks
+  // The plain integrators' outputs the loops copy from the state (step_calls.hpp), in
+  // execution order, and per block its call's index (-1: none).
+  std::vector<StateCopyCall> state_copies_;
+  std::vector<int> state_copy_of_;
   std::vector<OutputStep> continuous_order_;  // execution order without discrete blocks
   // The loops' calls (step_calls.hpp): the whole execution order, continuous_order_, the
   // steps some derivative reads (see rhs()), those the run's log reads (an output row's).

@@ -102,7 +102,7 @@ int Simulator::evaluate_point(double t, const double* x, const double* u, double
   if (xdot != nullptr) {
     for (const DerivativeCall& d : derivatives_) {
       if (perturbed) refresh_perturbed_inputs(d.index, u);
-      d.block->derivatives(*d.context, VectorMap(xdot + d.state_offset, d.state_size));
+      d.run(xdot);
     }
     const int n = system_.state_size();
     status = std::all_of(xdot, xdot + n, [](double v) { return std::isfinite(v); }) ? 0 : 1;

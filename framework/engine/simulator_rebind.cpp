@@ -13,7 +13,7 @@ void Simulator::rebind(SolverSettings settings) {
   for (auto* calls : {&all_steps_, &continuous_steps_, &rhs_steps_, &crossing_steps_})
     for (StepCall& call : *calls) call.block = blocks[call.index].block.get();
   for (DerivativeCall& call : derivatives_) call.block = blocks[call.index].block.get();
-  refresh_signed_sums();  // a swept gain's new value
+  refresh_inline_calls();  // a swept gain's new value
   std::fill(signals_.begin(), signals_.end(), 0.0);
   std::fill(x_.begin(), x_.end(), 0.0);
   std::fill(xd_.begin(), xd_.end(), 0.0);

@@ -114,6 +114,13 @@ std::string structural_difference(const SystemBlock& a, const SystemBlock& b) {
   if (x.state_coupling() != y.state_coupling() || x.outputs_per_port() != y.outputs_per_port() ||
       x.initial_state_from_inputs() != y.initial_state_from_inputs())
     return "its declared structure differs";
+  // What the simulator's loops compute themselves instead of calling the block.
+  const std::optional<SignedSum> sum_x = x.signed_sum();
+  const std::optional<SignedSum> sum_y = y.signed_sum();
+  if (sum_x.has_value() != sum_y.has_value() ||
+      (sum_x && sum_x->later_signs.size() != sum_y->later_signs.size()) ||
+      x.is_plain_integrator() != y.is_plain_integrator())
+    return "what it computes differs in kind (a signed sum, a plain integrator)";
   if (a.input_offsets != b.input_offsets) return "its inputs are wired differently";
   return "";
 }

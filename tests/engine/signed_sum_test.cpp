@@ -109,8 +109,7 @@ TEST(SignedSum, ScalarGainIsKU) {
 }
 
 TEST(SignedSum, MatrixGainIsNone) {
-  Eigen::MatrixXd k(2, 2);
-  k << 1, 2, 3, 4;
+  const Eigen::MatrixXd k{{1.0, 2.0}, {3.0, 4.0}};
   EXPECT_FALSE(blocks::Gain(k).signed_sum().has_value());
 }
 
