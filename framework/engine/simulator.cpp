@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "framework/engine/all_finite.hpp"
 #include "framework/engine/error.hpp"
 #include "framework/engine/failure_diagnosis.hpp"
 #include "framework/engine/format.hpp"
@@ -187,13 +188,9 @@ int Simulator::rhs(double t, const double* x, double* xdot) {
   shared_.continuous_state = x;
   run_steps(rhs_steps_);
   for (const DerivativeCall& d : derivatives_) d.run(xdot);
-  const int n = system_.state_size();
-  for (int i = 0; i < n; ++i)
-    if (!std::isfinite(xdot[i])) {
-      note_non_finite(t, xdot);
-      return 1;
-    }
-  return 0;
+  if (all_finite(xdot, static_cast<std::size_t>(system_.state_size()))) return 0;
+  note_non_finite(t, xdot);
+  return 1;
 }
 
 // Records the first block of the right-hand side (in execution order) whose output is

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "framework/engine/all_finite.hpp"
 #include "framework/engine/error.hpp"
 #include "framework/engine/simulator.hpp"
 
@@ -104,8 +105,7 @@ int Simulator::evaluate_point(double t, const double* x, const double* u, double
       if (perturbed) refresh_perturbed_inputs(d.index, u);
       d.run(xdot);
     }
-    const int n = system_.state_size();
-    status = std::all_of(xdot, xdot + n, [](double v) { return std::isfinite(v); }) ? 0 : 1;
+    status = all_finite(xdot, static_cast<std::size_t>(system_.state_size())) ? 0 : 1;
   }
   shared_.continuous_state = x_.data();
   return status;
