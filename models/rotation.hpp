@@ -8,13 +8,35 @@
 // laws (R_i = R(psi_i)) all call it. Inline and fixed-size: free of allocation on the
 // right-hand-side path.
 #include <Eigen/Core>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace flotilla::models {
 
+// (cos psi, sin psi), remembered per thread for the last few headings: a right-hand side
+// of the formation asks for R(psi_i) of each vessel in four blocks (the kinematics, the
+// kinetics' f, the surface error, the neighbours' feed-forward), about 26 times for 5
+// headings, and sin and cos were 8 % of its cost. A remembered pair is the one std::cos and
+// std::sin gave for the same bits of psi: the numbers do not change.
+struct Heading {
+  std::uint64_t bits = 0;  // psi's bits; the entries start as the pair of psi = +0
+  double cos = 1.0;
+  double sin = 0.0;
+};
+
+inline const Heading& heading(double psi) {
+  thread_local Heading remembered[8];
+  const auto bits = std::bit_cast<std::uint64_t>(psi);
+  Heading& h = remembered[(bits ^ (bits >> 13) ^ (bits >> 29)) & 7];
+  if (h.bits != bits) h = {bits, std::cos(psi), std::sin(psi)};
+  return h;
+}
+
 inline Eigen::Matrix3d rotation(double psi) {
-  const double c = std::cos(psi);
-  const double s = std::sin(psi);
+  const Heading& h = heading(psi);
+  const double c = h.cos;
+  const double s = h.sin;
   Eigen::Matrix3d R;
   R << c, -s, 0.0,  //
       s, c, 0.0,    //
