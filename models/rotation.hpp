@@ -25,7 +25,7 @@ struct Heading {
   double sin = 0.0;
 };
 
-inline const Heading& heading(double psi) {
+inline Heading heading(double psi) {
   thread_local Heading remembered[8];
   const auto bits = std::bit_cast<std::uint64_t>(psi);
   Heading& h = remembered[(bits ^ (bits >> 13) ^ (bits >> 29)) & 7];
@@ -34,7 +34,7 @@ inline const Heading& heading(double psi) {
 }
 
 inline Eigen::Matrix3d rotation(double psi) {
-  const Heading& h = heading(psi);
+  const Heading h = heading(psi);
   const double c = h.cos;
   const double s = h.sin;
   Eigen::Matrix3d R;

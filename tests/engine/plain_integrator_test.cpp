@@ -140,6 +140,54 @@ TEST(PlainIntegrator, ALinearizationsPerturbedInputReachesTheCopy) {
   EXPECT_TRUE(c.isApprox(Eigen::MatrixXd::Identity(2, 2), 1e-8)) << c;
 }
 
+// A reset Integrator is plain, and so is the one whose output its reset surface reads
+// (the root function's calls copy it too): clock = t (x(0) = 0, u = 1), x = t reset to 0
+// when clock - 0.5 rises through zero, so x(1) = 0.5; y = the integral of x, 0.125 +
+// (t - 0.5)^2 / 2 after the reset; one event at t = 0.5.
+TEST(PlainIntegrator, AResetThroughASurfaceThatReadsACopiedIntegrator) {
+  const std::string text = R"({
+    "blocks": [
+      {"name": "one", "type": "Constant", "params": {"value": 1}},
+      {"name": "half", "type": "Constant", "params": {"value": 0.5}},
+      {"name": "zero", "type": "Constant", "params": {"value": 0}},
+      {"name": "clock", "type": "Integrator"},
+      {"name": "since", "type": "Sum", "params": {"signs": "+-"}},
+      {"name": "x", "type": "Integrator", "params": {"reset": "rising"}},
+      {"name": "y", "type": "Integrator"}
+    ],
+    "connections": [
+      {"from": "one.y", "to": ["clock.u", "x.u"]},
+      {"from": "clock.y", "to": "since.u1"},
+      {"from": "half.y", "to": "since.u2"},
+      {"from": "since.y", "to": "x.reset"},
+      {"from": "zero.y", "to": "x.value"},
+      {"from": "x.y", "to": "y.u"}
+    ],
+    "solver": {"t_final": 1, "output_interval": 0.25, "rtol": 1e-10, "atol": 1e-12}
+  })";
+  const LoadedDiagram d = load_diagram_text(text, "mem/plain_reset.json");
+  EXPECT_TRUE(d.system.blocks()[static_cast<std::size_t>(d.system.find_block("x"))]
+                  .block->is_plain_integrator());
+  Simulator sim(d.system, d.solver);
+  MemorySink sink;
+  MemoryEventSink events;
+  RunOptions options;
+  options.events = &events;
+  const RunResult r = sim.run(resolve_log(d.system, {{"x", "x.y"}, {"y", "y.y"}}), sink, options);
+  ASSERT_TRUE(ran_to_end(r.status)) << r.message;
+  ASSERT_EQ(events.events().size(), 1u);
+  EXPECT_NEAR(events.events()[0].time, 0.5, 1e-9);
+  const auto& t = sink.times();
+  const std::vector<double> x = sink.column("x");
+  const std::vector<double> y = sink.column("y");
+  ASSERT_EQ(x.size(), 5u);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const double after = t[i] - 0.5;
+    EXPECT_NEAR(x[i], t[i] < 0.5 ? t[i] : after, 1e-8) << t[i];
+    EXPECT_NEAR(y[i], t[i] < 0.5 ? t[i] * t[i] / 2 : 0.125 + after * after / 2, 1e-8) << t[i];
+  }
+}
+
 // A sweep's case whose parameters make a Gain of a number (a signed sum) a Gain of a 1 x 1
 // matrix (called), of the same ports: refused with the block's name, as any change of
 // structure, rather than computed as the old kind.
@@ -167,6 +215,37 @@ TEST(PlainIntegrator, ASweepMayNotChangeWhatTheLoopsCompute) {
   } catch (const DiagramError& e) {
     const std::string what = e.what();
     EXPECT_NE(what.find("block 'k'"), std::string::npos) << what;
+    EXPECT_NE(what.find("differs in kind"), std::string::npos) << what;
+  }
+}
+
+// The same for a block that is a plain integrator in one build and not in the other.
+class PlainIf final : public Block {
+ public:
+  explicit PlainIf(bool plain) : plain_(plain) {
+    declare_input("u", 1);
+    declare_output("y", 1, false);
+    declare_continuous_state(1);
+  }
+  void outputs(const Context& ctx) const override { ctx.output(0) = ctx.state(); }
+  void derivatives(const Context& ctx, VectorMap xdot) const override { xdot = ctx.input(0); }
+  bool is_plain_integrator() const override { return plain_; }
+
+ private:
+  bool plain_;
+};
+
+TEST(PlainIntegrator, ASweepMayNotMakeABlockPlainOrNot) {
+  System kept = constant_into(std::make_unique<PlainIf>(true), 1);
+  System same = constant_into(std::make_unique<PlainIf>(true), 1);
+  EXPECT_NO_THROW(kept.take_blocks_from(std::move(same)));
+  System other = constant_into(std::make_unique<PlainIf>(false), 1);
+  try {
+    kept.take_blocks_from(std::move(other));
+    FAIL() << "took a block that is not a plain integrator for one that is";
+  } catch (const DiagramError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("block 'f'"), std::string::npos) << what;
     EXPECT_NE(what.find("differs in kind"), std::string::npos) << what;
   }
 }

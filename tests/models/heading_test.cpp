@@ -24,7 +24,7 @@ bool same_bits(double a, double b) {
 int mismatches(const std::vector<double>& headings) {
   int bad = 0;
   for (double psi : headings) {
-    const models::Heading& h = models::heading(psi);
+    const models::Heading h = models::heading(psi);
     if (!same_bits(h.cos, std::cos(psi)) || !same_bits(h.sin, std::sin(psi))) ++bad;
     const Eigen::Matrix3d r = models::rotation(psi);
     if (!same_bits(r(0, 0), std::cos(psi)) || !same_bits(r(1, 0), std::sin(psi)) ||
