@@ -16,7 +16,7 @@ namespace flotilla::models {
 
 // (cos psi, sin psi), remembered per thread for the last few headings: a right-hand side
 // of the formation asks for R(psi_i) of each vessel in four blocks (the kinematics, the
-// kinetics' f, the surface error, the neighbours' feed-forward), about 26 times for 5
+// kinetics' f, the surface error, the neighbours' feed-forward), about 24 times for 5
 // headings, and sin and cos were 8 % of its cost. A remembered pair is the one std::cos and
 // std::sin gave for the same bits of psi: the numbers do not change.
 struct Heading {
