@@ -1,7 +1,6 @@
 // The Simulator's evaluations for linearization and trim: the outputs and derivatives at
 // a given point, with perturbations added at linearization input points.
 #include <algorithm>
-#include <cmath>
 
 #include "framework/engine/all_finite.hpp"
 #include "framework/engine/error.hpp"
